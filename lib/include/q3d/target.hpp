@@ -1,0 +1,99 @@
+// q3d/target.hpp - the target contract every sink satisfies, and the framebuffer that satisfies it.
+//
+// A target T is anything with
+//     using pixel_type = <a format from pixel.hpp>;
+//     rect bounds() const;                                   // the frame pixels it holds, half-open
+//     void write_span(int x, int y, int n, const pixel_type* px);
+//     void fill_span(int x, int y, int n, pixel_type c);
+// The renderer only calls write_span/fill_span with 0 < n and [x, x + n) x {y} inside bounds(): targets
+// may rely on that and need no checks of their own. A framebuffer, a band buffer, the host simulator's
+// sinks and a panel all satisfy it; `static_assert(q3d::is_target_v<T>)` checks a new one.
+#pragma once
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+#include "q3d/pixel.hpp"
+#include "q3d/status.hpp"
+
+namespace q3d {
+
+// A half-open pixel rectangle [x0, x1) x [y0, y1) in frame coordinates (y down, (0,0) top-left).
+struct rect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    [[nodiscard]] constexpr int width() const { return x1 - x0; }
+    [[nodiscard]] constexpr int height() const { return y1 - y0; }
+    [[nodiscard]] constexpr bool empty() const { return x1 <= x0 || y1 <= y0; }
+    [[nodiscard]] constexpr bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+    friend constexpr bool operator==(rect a, rect b) { return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1; }
+    friend constexpr bool operator!=(rect a, rect b) { return !(a == b); }
+};
+
+[[nodiscard]] constexpr rect intersect(rect a, rect b) {
+    rect r{a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
+    if (r.empty()) r = rect{};
+    return r;
+}
+
+template <class T, class = void>
+struct is_target : std::false_type {};
+
+template <class T>
+struct is_target<T, std::void_t<typename T::pixel_type,
+                                decltype(rect(std::declval<const T&>().bounds())),
+                                decltype(std::declval<T&>().write_span(0, 0, 1, std::declval<const typename T::pixel_type*>())),
+                                decltype(std::declval<T&>().fill_span(0, 0, 1, std::declval<typename T::pixel_type>()))>>
+    : std::true_type {};
+
+template <class T>
+inline constexpr bool is_target_v = is_target<T>::value;
+
+// A view over caller-owned pixels holding rows [y0, y0 + height) of a frame `width` pixels wide.
+// A full framebuffer has y0 = 0 and height = frame height; a band buffer moves y0 from band to band.
+template <class Format>
+class framebuffer {
+public:
+    using pixel_type = Format;
+
+    constexpr framebuffer() = default;
+    // stride is in pixels (>= width). No allocation: `pixels` must hold stride * height entries.
+    constexpr framebuffer(Format* pixels, int width, int height, int stride = 0, int y0 = 0)
+        : px_(pixels), w_(width), h_(height), stride_(stride > 0 ? stride : width), y0_(y0) {}
+
+    // status::bad_argument for a null buffer or sizes that are not positive or inconsistent.
+    [[nodiscard]] constexpr status validate() const {
+        return (px_ == nullptr || w_ <= 0 || h_ <= 0 || stride_ < w_) ? status::bad_argument : status::ok;
+    }
+
+    [[nodiscard]] constexpr rect bounds() const { return {0, y0_, w_, y0_ + h_}; }
+    [[nodiscard]] constexpr int width() const { return w_; }
+    [[nodiscard]] constexpr int height() const { return h_; }
+    [[nodiscard]] constexpr int stride() const { return stride_; }
+    constexpr void set_origin_y(int y0) { y0_ = y0; }
+    [[nodiscard]] constexpr int origin_y() const { return y0_; }
+
+    [[nodiscard]] constexpr Format* row(int y) { return px_ + static_cast<long>(y - y0_) * stride_; }
+    [[nodiscard]] constexpr const Format* row(int y) const { return px_ + static_cast<long>(y - y0_) * stride_; }
+    [[nodiscard]] constexpr Format& at(int x, int y) { return row(y)[x]; }
+    [[nodiscard]] constexpr Format at(int x, int y) const { return row(y)[x]; }
+    [[nodiscard]] constexpr Format* data() { return px_; }
+    [[nodiscard]] constexpr const Format* data() const { return px_; }
+
+    constexpr void write_span(int x, int y, int n, const Format* src) {
+        Format* d = row(y) + x;
+        for (int i = 0; i < n; ++i) d[i] = src[i];
+    }
+    constexpr void fill_span(int x, int y, int n, Format c) {
+        Format* d = row(y) + x;
+        for (int i = 0; i < n; ++i) d[i] = c;
+    }
+
+private:
+    Format* px_ = nullptr;
+    int w_ = 0, h_ = 0, stride_ = 0, y0_ = 0;
+};
+
+static_assert(is_target_v<framebuffer<rgb565>>);
+static_assert(is_target_v<framebuffer<rgb888>>);
+
+} // namespace q3d

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# q3d_test(name sources...): one GoogleTest executable registered with CTest.
+function(q3d_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE q3d::q3d GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# Each area owns its folder and its CMakeLists.txt.
+foreach(area math raster shade sim panel build)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
