@@ -1,0 +1,40 @@
+// host_sim/render/render.hpp - render a scene on the host through the same lib/ code firmware uses.
+// Owned by the shading work; q3d-sim render / animate / tradeoff / the demo all call it.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "image/image.hpp"
+#include "scenes/host_mesh.hpp"
+
+namespace q3d::sim {
+
+enum class shading_mode { flat, gouraud, phong, combined, adaptive };
+enum class pixel_format { rgb565, rgb888, gray8 };
+enum class view_mode { shaded, overdraw, depth, normals };
+
+struct render_options {
+    shading_mode shading = shading_mode::adaptive;
+    int k = 3;                  // combined: segments of 2^k pixels
+    double budget_lsb = 1.0;    // adaptive: error budget in LSB of an 8-bit channel
+    int width = 240, height = 240;
+    pixel_format format = pixel_format::rgb888;
+    int band_lines = 0;         // 0: full frame; else render in bands of this many lines
+    bool cull_back = true;
+    view_mode view = view_mode::shaded;
+    std::uint32_t seed = 1;
+    bool reference = false;     // the double-precision reference instead of lib/
+    std::uint16_t turn = 0;     // model rotation about the vertical axis, binary angle (2^16 = a turn)
+    int shininess = 32;
+    bool point_light = true;    // one directional light plus (when true) one point light
+};
+
+// Render `mesh` with the scene setup (camera fitted to the unit-size mesh, lights, material) into `out`
+// (RGB888 whatever the format: RGB565 and gray8 are expanded exactly; overdraw/depth views are gray in
+// all three channels). False + err on a bad option or a library status.
+bool render(const host_mesh& mesh, const render_options& opt, image_rgb& out, std::string& err);
+
+// The overdraw view as a gray image: the exact count of fragments written per pixel, saturated at 255.
+bool render_overdraw(const host_mesh& mesh, const render_options& opt, image_gray& out, std::string& err);
+
+} // namespace q3d::sim
