@@ -10,3 +10,20 @@ target_include_directories(q3d PUBLIC
   $<INSTALL_INTERFACE:include>)
 set_target_properties(q3d PROPERTIES CXX_EXTENSIONS OFF)
 q3d_warnings(q3d)
+
+if(Q3D_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS q3d EXPORT q3dTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/q3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT q3dTargets NAMESPACE q3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/q3d)
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/q3dConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/q3dConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/q3d)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/q3dConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/q3dConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/q3dConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/q3d)
+endif()

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# q3d's one entry point for people and CI. Each command installs the Debian packages it needs when they
+# are missing (apt-get; through sudo when not root), configures with a CMake preset and builds.
+#
+#   ./build.sh demo [q3d-sim options]   render the default scene to ./q3d-demo.png (release build)
+#   ./build.sh test                     build everything (dev preset) and run the whole test suite
+#   ./build.sh sanitize                 the whole suite under ASan + UBSan
+#   ./build.sh firmware                 cross-build for Cortex-M0/M4F and check the objects (see tests/firmware)
+#   ./build.sh cross                    aarch64 / armhf builds, run under qemu-user: bit-identical results
+#   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+
+# Packages by purpose (the README lists why each is needed).
+pkgs_build=(cmake ninja-build g++ pkg-config)
+pkgs_sim=(libstb-dev)
+pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
+pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
+pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user)
+pkgs_fuzz=(clang libclang-rt-dev)
+
+need() {
+    local missing=()
+    for p in "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed' || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    echo "q3d: installing missing Debian packages: ${missing[*]}"
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+preset_build() {  # preset [targets...]
+    local preset=$1; shift
+    cmake --preset "$preset" -S "$root" >/dev/null
+    if [ $# -gt 0 ]; then
+        cmake --build "$root/build/$preset" -j "$jobs" --target "$@"
+    else
+        cmake --build "$root/build/$preset" -j "$jobs"
+    fi
+}
+
+cmd=${1:-help}
+[ $# -gt 0 ] && shift
+cd "$root"
+case "$cmd" in
+demo)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}"
+    cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$root/build/release" -j "$jobs" --target q3d-sim
+    cd "$here" && exec "$root/build/release/host_sim/q3d-sim" "$@"
+    ;;
+test)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}"
+    preset_build dev
+    ctest --preset dev
+    ;;
+sanitize)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}"
+    preset_build sanitize
+    ctest --preset sanitize
+    ;;
+firmware)
+    need "${pkgs_build[@]}" "${pkgs_firmware[@]}"
+    for p in cortex-m0 cortex-m4f; do
+        preset_build "$p"
+        bash "$root/tests/firmware/check_objects.sh" "$root/build/$p"
+    done
+    ;;
+cross)
+    need "${pkgs_build[@]}" "${pkgs_cross[@]}"
+    bash "$root/tests/firmware/check_cross.sh" "$root"
+    ;;
+fuzz)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_fuzz[@]}"
+    preset_build fuzz
+    bash "$root/tests/fuzz/run_fuzzers.sh" "$root/build/fuzz" "${1:-30}"
+    ;;
+*)
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    [ "$cmd" = help ] || exit 2
+    ;;
+esac

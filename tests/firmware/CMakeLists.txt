@@ -1,0 +1,30 @@
+# Firmware-style programs, built by the cross presets (cortex-m0, cortex-m4f, aarch64, armhf) and by a
+# native configure for comparison:
+#   q3d_firmware_api      a static library whose one translation unit instantiates the public API's
+#                         templates (otherwise header-only code would escape the symbol check)
+#   q3d_firmware_gouraud  a linked program that uses only Gouraud shading (the Phong code must not be
+#                         linked; check_objects.sh looks at its symbols)
+#   q3d_firmware_scene    renders fixed scenes in every mode and prints their hashes (hosted targets
+#                         only: check_cross.sh compares x86-64, aarch64 and armhf)
+add_library(q3d_firmware_api STATIC firmware_api.cpp)
+target_link_libraries(q3d_firmware_api PRIVATE q3d::q3d)
+q3d_warnings(q3d_firmware_api)
+
+set(q3d_fw_link "")
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(q3d_fw_link --specs=nosys.specs)
+endif()
+
+add_executable(q3d_firmware_gouraud firmware_gouraud.cpp)
+target_link_libraries(q3d_firmware_gouraud PRIVATE q3d::q3d)
+target_link_options(q3d_firmware_gouraud PRIVATE ${q3d_fw_link})
+q3d_warnings(q3d_firmware_gouraud)
+
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_executable(q3d_firmware_scene firmware_scene.cpp)
+  target_link_libraries(q3d_firmware_scene PRIVATE q3d::q3d)
+  if(CMAKE_CROSSCOMPILING)
+    target_link_options(q3d_firmware_scene PRIVATE -static)
+  endif()
+  q3d_warnings(q3d_firmware_scene)
+endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# check_cross.sh ROOT: q3d_firmware_scene built natively, for aarch64 and for armhf (run under
+# qemu-user) must print the same hashes: results are bit-identical on every platform.
+set -euo pipefail
+root=$1
+jobs=$(nproc 2>/dev/null || echo 2)
+native="$root/build/firmware-native"
+cmake -S "$root" -B "$native" -G Ninja -DCMAKE_BUILD_TYPE=MinSizeRel -DQ3D_BUILD_TESTS=OFF \
+      -DQ3D_BUILD_HOST_SIM=OFF -DQ3D_BUILD_PORTS=OFF -DQ3D_BUILD_FIRMWARE_CHECKS=ON -DQ3D_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build "$native" -j "$jobs" --target q3d_firmware_scene
+"$native/tests/firmware/q3d_firmware_scene" > "$native/hashes.txt"
+status=0
+for preset in aarch64 armhf; do
+    cmake --preset "$preset" -S "$root" >/dev/null
+    cmake --build "$root/build/$preset" -j "$jobs" --target q3d_firmware_scene q3d_firmware_api
+    emu=qemu-aarch64; [ "$preset" = armhf ] && emu=qemu-arm
+    "$emu" "$root/build/$preset/tests/firmware/q3d_firmware_scene" > "$root/build/$preset/hashes.txt"
+    if diff -u "$native/hashes.txt" "$root/build/$preset/hashes.txt"; then
+        echo "cross: $preset matches x86-64 ($(wc -l < "$native/hashes.txt") hashes)"
+    else
+        echo "cross: $preset DIFFERS from x86-64"; status=1
+    fi
+done
+cat "$native/hashes.txt"
+exit $status
