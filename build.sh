@@ -6,7 +6,7 @@
 #   ./build.sh test                     build everything (dev preset) and run the whole test suite
 #   ./build.sh sanitize                 the whole suite under ASan + UBSan
 #   ./build.sh firmware                 cross-build for Cortex-M0/M4F and check the objects (see tests/firmware)
-#   ./build.sh cross                    aarch64 / armhf builds, run under qemu-user: bit-identical results
+#   ./build.sh cross                    aarch64, armhf, Cortex-M0/M4F builds run under qemu: bit-identical results
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -18,7 +18,7 @@ pkgs_build=(cmake ninja-build g++ pkg-config)
 pkgs_sim=(libstb-dev)
 pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
 pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
-pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user)
+pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user qemu-system-arm)
 pkgs_fuzz=(clang libclang-rt-dev)
 
 need() {
@@ -72,7 +72,7 @@ firmware)
     done
     ;;
 cross)
-    need "${pkgs_build[@]}" "${pkgs_cross[@]}"
+    need "${pkgs_build[@]}" "${pkgs_cross[@]}" "${pkgs_firmware[@]}"
     bash "$root/tests/firmware/check_cross.sh" "$root"
     ;;
 fuzz)

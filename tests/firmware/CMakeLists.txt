@@ -4,8 +4,8 @@
 #                         templates (otherwise header-only code would escape the symbol check)
 #   q3d_firmware_gouraud  a linked program that uses only Gouraud shading (the Phong code must not be
 #                         linked; check_objects.sh looks at its symbols)
-#   q3d_firmware_scene    renders fixed scenes in every mode and prints their hashes (hosted targets
-#                         only: check_cross.sh compares x86-64, aarch64 and armhf)
+#   q3d_firmware_scene    renders fixed scenes in every mode and prints their hashes; check_cross.sh
+#                         compares x86-64, aarch64, armhf (qemu-user), Cortex-M0 and M4F (qemu-system-arm)
 add_library(q3d_firmware_api STATIC firmware_api.cpp)
 target_link_libraries(q3d_firmware_api PRIVATE q3d::q3d)
 q3d_warnings(q3d_firmware_api)
@@ -20,11 +20,21 @@ target_link_libraries(q3d_firmware_gouraud PRIVATE q3d::q3d)
 target_link_options(q3d_firmware_gouraud PRIVATE ${q3d_fw_link})
 q3d_warnings(q3d_firmware_gouraud)
 
-if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_executable(q3d_firmware_scene firmware_scene.cpp)
-  target_link_libraries(q3d_firmware_scene PRIVATE q3d::q3d)
-  if(CMAKE_CROSSCOMPILING)
-    target_link_options(q3d_firmware_scene PRIVATE -static)
+add_executable(q3d_firmware_scene firmware_scene.cpp)
+target_link_libraries(q3d_firmware_scene PRIVATE q3d::q3d)
+q3d_warnings(q3d_firmware_scene)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  # Bare metal under qemu-system-arm: micro:bit (Cortex-M0) or MPS2-AN386 (Cortex-M4F).
+  if(CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m0")
+    set(q3d_fw_board microbit)
+  else()
+    set(q3d_fw_board mps2-an386)
   endif()
-  q3d_warnings(q3d_firmware_scene)
+  target_sources(q3d_firmware_scene PRIVATE baremetal/startup.cpp)
+  target_compile_definitions(q3d_firmware_scene PRIVATE Q3D_FW_BAREMETAL)
+  target_link_options(q3d_firmware_scene PRIVATE -nostartfiles --specs=nano.specs
+    -T${CMAKE_CURRENT_SOURCE_DIR}/baremetal/${q3d_fw_board}.ld)
+  set_target_properties(q3d_firmware_scene PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baremetal/${q3d_fw_board}.ld)
+elseif(CMAKE_CROSSCOMPILING)
+  target_link_options(q3d_firmware_scene PRIVATE -static)
 endif()

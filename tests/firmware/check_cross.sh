@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# check_cross.sh ROOT: q3d_firmware_scene built natively, for aarch64 and for armhf (run under
-# qemu-user) must print the same hashes: results are bit-identical on every platform.
+# check_cross.sh ROOT: q3d_firmware_scene built natively, for aarch64 and armhf (run under qemu-user)
+# and for Cortex-M0 (micro:bit) and Cortex-M4F (MPS2-AN386) bare metal (run under qemu-system-arm with
+# semihosting) must print the same hashes: results are bit-identical on every platform.
 set -euo pipefail
 root=$1
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -17,6 +18,21 @@ for preset in aarch64 armhf; do
     "$emu" "$root/build/$preset/tests/firmware/q3d_firmware_scene" > "$root/build/$preset/hashes.txt"
     if diff -u "$native/hashes.txt" "$root/build/$preset/hashes.txt"; then
         echo "cross: $preset matches x86-64 ($(wc -l < "$native/hashes.txt") hashes)"
+    else
+        echo "cross: $preset DIFFERS from x86-64"; status=1
+    fi
+done
+for preset in cortex-m0 cortex-m4f; do
+    cmake --preset "$preset" -S "$root" >/dev/null
+    cmake --build "$root/build/$preset" -j "$jobs" --target q3d_firmware_scene
+    board=microbit; [ "$preset" = cortex-m4f ] && board=mps2-an386
+    out="$root/build/$preset/hashes.txt"; rm -f "$out"
+    timeout 300 qemu-system-arm -M "$board" -display none -chardev file,id=semihost,path="$out" \
+        -semihosting-config enable=on,target=native,chardev=semihost \
+        -kernel "$root/build/$preset/tests/firmware/q3d_firmware_scene" < /dev/null ||
+        { echo "cross: $preset program failed under qemu-system-arm"; status=1; }
+    if diff -u "$native/hashes.txt" "$root/build/$preset/hashes.txt"; then
+        echo "cross: $preset ($board, qemu-system-arm) matches x86-64"
     else
         echo "cross: $preset DIFFERS from x86-64"; status=1
     fi
