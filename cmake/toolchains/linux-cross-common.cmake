@@ -1,0 +1,13 @@
+# Shared by the Linux cross toolchain files: set Q3D_TRIPLE and CMAKE_SYSTEM_PROCESSOR, then include this.
+# Programs built here run on this machine under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_C_COMPILER ${Q3D_TRIPLE}-gcc)
+set(CMAKE_CXX_COMPILER ${Q3D_TRIPLE}-g++)
+set(CMAKE_FIND_ROOT_PATH /usr/${Q3D_TRIPLE})
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+find_program(Q3D_QEMU qemu-${CMAKE_SYSTEM_PROCESSOR})
+if(Q3D_QEMU)
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${Q3D_QEMU} -L /usr/${Q3D_TRIPLE})
+endif()
