@@ -11,8 +11,8 @@ namespace q3d {
 
 struct rgb8 {
     std::uint8_t r, g, b;
-    friend constexpr bool operator==(rgb8 a, rgb8 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-    friend constexpr bool operator!=(rgb8 a, rgb8 b) { return !(a == b); }
+    friend constexpr bool operator==(rgb8 p, rgb8 o) { return p.r == o.r && p.g == o.g && p.b == o.b; }
+    friend constexpr bool operator!=(rgb8 p, rgb8 o) { return !(p == o); }
 };
 
 namespace detail {
@@ -57,8 +57,8 @@ struct rgb888 {
         return {static_cast<std::uint8_t>(r_), static_cast<std::uint8_t>(g_), static_cast<std::uint8_t>(b_)};
     }
     constexpr rgb8 to_rgb8() const { return {r, g, b}; }
-    friend constexpr bool operator==(rgb888 a, rgb888 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-    friend constexpr bool operator!=(rgb888 a, rgb888 b) { return !(a == b); }
+    friend constexpr bool operator==(rgb888 p, rgb888 o) { return p.r == o.r && p.g == o.g && p.b == o.b; }
+    friend constexpr bool operator!=(rgb888 p, rgb888 o) { return !(p == o); }
 };
 
 // 18-bit colour as three bytes, 6 significant bits each in the high bits (what 18-bit panels read).
@@ -72,8 +72,8 @@ struct rgb666 {
     constexpr rgb8 to_rgb8() const {
         return {detail::expand6(r >> 2u), detail::expand6(g >> 2u), detail::expand6(b >> 2u)};
     }
-    friend constexpr bool operator==(rgb666 a, rgb666 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-    friend constexpr bool operator!=(rgb666 a, rgb666 b) { return !(a == b); }
+    friend constexpr bool operator==(rgb666 p, rgb666 o) { return p.r == o.r && p.g == o.g && p.b == o.b; }
+    friend constexpr bool operator!=(rgb666 p, rgb666 o) { return !(p == o); }
 };
 
 // Luma with integer BT.601 weights (77, 150, 29)/256, rounded to nearest.

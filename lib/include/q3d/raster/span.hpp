@@ -10,6 +10,7 @@
 // bit-identical to full frames).
 #pragma once
 #include <cstdint>
+#include <type_traits>
 
 namespace q3d {
 
@@ -27,6 +28,8 @@ struct screen_vertex {
     std::int32_t v[NV > 0 ? NV : 1];
 };
 
+// Steps are applied modulo 2^32: add them as uint32 (z += uint32(dz), v += uint32(dv)), never as
+// int32, since a steep plane's step may wrap while the values at covered pixels stay in range.
 template <int NV>
 struct span {
     int y, x0, x1;           // pixels [x0, x1) of row y; x0 < x1
@@ -35,5 +38,16 @@ struct span {
     std::int32_t v[NV > 0 ? NV : 1];   // varyings at pixel centre x0, value << 16
     std::int32_t dv[NV > 0 ? NV : 1];  // per-pixel steps, value << 16
 };
+
+// A span shader may declare `static constexpr bool uses_depth = false;` to tell the rasterizer it
+// never reads span::z / span::dz: the depth plane is then not set up at all (z and dz are 0), so a
+// scene without depth pays nothing for it, not even per triangle. Shaders without the member get depth.
+template <class Shader, class = void>
+struct span_uses_depth : std::true_type {};
+template <class Shader>
+struct span_uses_depth<Shader, std::void_t<decltype(Shader::uses_depth)>>
+    : std::bool_constant<static_cast<bool>(Shader::uses_depth)> {};
+template <class Shader>
+inline constexpr bool span_uses_depth_v = span_uses_depth<std::remove_cv_t<std::remove_reference_t<Shader>>>::value;
 
 } // namespace q3d

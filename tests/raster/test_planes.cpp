@@ -1,0 +1,205 @@
+// Attribute interpolation: span start values and the values a shader reaches at the far end of each
+// span (start + k * step, modulo 2^32) against the exact plane in double, for random, steep and
+// range-spanning triangles. Asserted bounds (plane.hpp), in raw 16.16 LSB with d = |x - rx| + |y - ry|
+// the distance to the reference pixel (the one holding vertex a):
+//   varyings: |got - exact| <= 0.5 * (1 + d)
+//   depth:    0 <= got - exact <= 1 + ex + ey + 1 (the bias keeps it at or above the exact value)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "q3d/raster/rasterize.hpp"
+#include "raster_support.hpp"
+
+using namespace raster_test;
+using q3d::rect;
+
+namespace {
+
+constexpr int NV = 3;
+using vtx = q3d::screen_vertex<NV>;
+
+struct plane_d {
+    double base, gx, gy, ax, ay;  // value = base + gx*(x - ax) + gy*(y - ay), x, y in subpixels
+    double at(double x, double y) const { return base + gx * (x - ax) + gy * (y - ay); }
+};
+
+plane_d exact_plane(const vtx& a, const vtx& b, const vtx& c, double va, double vb, double vc) {
+    const double e1x = b.x - a.x, e1y = b.y - a.y, e2x = c.x - a.x, e2y = c.y - a.y;
+    const double det = e1x * e2y - e1y * e2x;
+    return {va, ((vb - va) * e2y - (vc - va) * e1y) / det, ((vc - va) * e1x - (vb - va) * e2x) / det, double(a.x),
+            double(a.y)};
+}
+
+struct worst {
+    double var_err = 0, var_ratio = 0, z_below = 0, z_above = 0, z_ratio = 0;
+};
+
+// Rasterizes abc into `clip` and checks the first and last pixel of every span.
+void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, worst& w) {
+    q3d::raster_config cfg;
+    cfg.sub_bits = n;
+    cfg.clip = clip;
+    cfg.cull = q3d::cull_mode::none;
+    const double s = double(1 << n);
+    const plane_d pz = exact_plane(a, b, c, a.z, b.z, c.z);
+    plane_d pv[NV];
+    for (int i = 0; i < NV; ++i) pv[i] = exact_plane(a, b, c, a.v[i], b.v[i], c.v[i]);
+    const std::int64_t rx = a.x >> n, ry = a.y >> n;
+    const std::int64_t minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
+    const std::int64_t miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
+    const double ex = double(((maxx - minx) >> n) + 1), ey = double(((maxy - miny) >> n) + 1);
+    const q3d::status st = q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) {
+        for (int k : {0, sp.x1 - sp.x0 - 1}) {
+            const int x = sp.x0 + k;
+            const double cx = (x + 0.5) * s, cy = (sp.y + 0.5) * s;
+            const double d = double(std::llabs(x - rx) + std::llabs(sp.y - ry));
+            const std::uint32_t z = sp.z + static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(sp.dz);
+            const double ze = pz.at(cx, cy) * 65536.0;
+            const double dzv = double(z) - ze;
+            w.z_below = std::min(w.z_below, dzv);
+            w.z_above = std::max(w.z_above, dzv);
+            w.z_ratio = std::max(w.z_ratio, dzv / (2 + ex + ey));
+            ASSERT_GE(dzv, 0.0) << "depth below exact at " << x << "," << sp.y;
+            ASSERT_LE(dzv, 2 + ex + ey) << "depth error at " << x << "," << sp.y;
+            for (int i = 0; i < NV; ++i) {
+                const std::uint32_t u = static_cast<std::uint32_t>(sp.v[i]) +
+                                        static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(sp.dv[i]);
+                const double got = double(static_cast<std::int32_t>(u));
+                const double err = std::fabs(got - pv[i].at(cx, cy) * 65536.0);
+                w.var_err = std::max(w.var_err, err);
+                w.var_ratio = std::max(w.var_ratio, err / (0.5 * (1 + d)));
+                ASSERT_LE(err, 0.5 * (1 + d)) << "varying " << i << " at " << x << "," << sp.y;
+            }
+        }
+    });
+    EXPECT_EQ(st, q3d::status::ok);
+}
+
+vtx make(std::int64_t x, std::int64_t y, std::mt19937& rng, bool extremes) {
+    std::uniform_int_distribution<int> z(0, 65535), v(-32767, 32767), pick(0, 2);
+    vtx r{};
+    r.x = static_cast<std::int32_t>(x);
+    r.y = static_cast<std::int32_t>(y);
+    r.z = static_cast<std::uint16_t>(extremes ? (pick(rng) == 0 ? 0 : 65535) : z(rng));
+    for (int i = 0; i < NV; ++i) r.v[i] = extremes ? (pick(rng) == 0 ? -32767 : 32767) : v(rng);
+    return r;
+}
+
+TEST(RasterPlanes, RandomTrianglesWithinBound) {
+    std::mt19937 rng(seed("RasterPlanes.Random"));
+    worst w;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t s = std::int64_t(1) << n;
+        for (int k = 0; k <= 9; ++k) {
+            std::uniform_int_distribution<std::int64_t> p(-(s << k), (s << k) + 100 * s);
+            for (int i = 0; i < 40; ++i)
+                check_triangle(make(p(rng), p(rng), rng, i % 2), make(p(rng), p(rng), rng, i % 2),
+                               make(p(rng), p(rng), rng, i % 2), n, rect{-5, -5, 140, 140}, w);
+        }
+    }
+    std::printf("random: worst varying error %.1f LSB (%.2f of bound), depth error %.1f..%.1f LSB (%.2f of bound)\n",
+                w.var_err, w.var_ratio, w.z_below, w.z_above, w.z_ratio);
+}
+
+TEST(RasterPlanes, SteepGradientsWrapButStayExact) {
+    // Thin triangles with full-range attribute differences: steps beyond the int32 range wrap.
+    std::mt19937 rng(seed("RasterPlanes.Steep"));
+    worst w;
+    bool wrapped = false;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t s = std::int64_t(1) << n;
+        std::uniform_int_distribution<std::int64_t> p(0, 60 * s), thin(1, s);
+        for (int i = 0; i < 300; ++i) {
+            const std::int64_t x = p(rng), y = p(rng), h = p(rng);
+            const vtx a = make(x, y, rng, true), b = make(x + thin(rng), y + h, rng, true),
+                      c = make(x - thin(rng), y + h, rng, true);
+            const plane_d pz = exact_plane(a, b, c, a.z, b.z, c.z);
+            wrapped = wrapped || std::fabs(pz.gx * double(s)) >= 32768.0;
+            check_triangle(a, b, c, n, rect{0, 0, 130, 130}, w);
+        }
+    }
+    EXPECT_TRUE(wrapped) << "the sweep should include steps beyond the int32 16.16 range";
+    std::printf("steep: worst varying error %.1f LSB, depth error %.1f..%.1f LSB\n", w.var_err, w.z_below, w.z_above);
+}
+
+TEST(RasterPlanes, LongestSpansAcrossTheWholeRange) {
+    // Vertex a at one corner of the range, spans reaching the other side: the far end of the longest
+    // span the rasterizer accepts. Also the documented overall bounds: varyings < 0.25 units, depth
+    // error < 0.5 units.
+    std::mt19937 rng(seed("RasterPlanes.Longest"));
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t lim = q3d::max_vertex_raw(n);
+        const int r = q3d::max_coord_range(n) + 1;
+        worst w;
+        for (int i = 0; i < 3; ++i) {
+            const vtx a = make(-lim, -lim, rng, i == 0), b = make(lim, -lim + 7, rng, i == 0),
+                      c = make(-lim + 3, lim, rng, i == 0);
+            check_triangle(a, b, c, n, rect{-r, -r, r, r}, w);
+        }
+        EXPECT_LT(w.var_err, 65536.0 / 4) << n;
+        EXPECT_LT(w.z_above, 65536.0 / 2) << n;
+        std::printf("sub_bits %d whole range: worst varying error %.0f LSB (2^-16), depth %.0f LSB\n", n, w.var_err,
+                    w.z_above);
+    }
+}
+
+TEST(RasterPlanes, DepthAtTheNearPlaneNeverWraps) {
+    // z = 0 at every vertex: the stored integer depth must be 0, never 65535.
+    for (int n = 4; n <= 8; ++n) {
+        q3d::raster_config cfg;
+        cfg.sub_bits = n;
+        cfg.clip = rect{0, 0, 64, 64};
+        cfg.cull = q3d::cull_mode::none;
+        const std::int64_t s = std::int64_t(1) << n;
+        vtx a{}, b{}, c{};
+        a.x = 3;
+        a.y = 5;
+        b.x = static_cast<std::int32_t>(60 * s + 3);
+        b.y = static_cast<std::int32_t>(s);
+        c.x = static_cast<std::int32_t>(7 * s);
+        c.y = static_cast<std::int32_t>(63 * s + 1);
+        std::uint32_t worst_z = 0;
+        const q3d::status st = q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) {
+            std::uint32_t z = sp.z;
+            for (int x = sp.x0; x < sp.x1; ++x, z += static_cast<std::uint32_t>(sp.dz)) worst_z = std::max(worst_z, z);
+        });
+        EXPECT_EQ(st, q3d::status::ok);
+        EXPECT_LT(worst_z >> 16, 1u) << n;
+    }
+}
+
+struct no_depth_sink {
+    static constexpr bool uses_depth = false;
+    long nonzero = 0, spans = 0;
+    void operator()(const q3d::span<NV>& sp) {
+        ++spans;
+        nonzero += sp.z != 0 || sp.dz != 0;
+    }
+};
+
+TEST(RasterPlanes, ShadersWithoutDepthGetNoDepthPlane) {
+    static_assert(!q3d::span_uses_depth_v<no_depth_sink&>);
+    static_assert(q3d::span_uses_depth_v<void (*)(const q3d::span<NV>&)>);
+    q3d::raster_config cfg;
+    cfg.clip = rect{0, 0, 64, 64};
+    cfg.cull = q3d::cull_mode::none;
+    vtx a{}, b{}, c{};
+    a.z = 100;
+    b.x = 900;
+    b.z = 60000;
+    c.y = 900;
+    c.z = 3000;
+    no_depth_sink sink;
+    EXPECT_EQ(q3d::rasterize_triangle(a, b, c, cfg, sink), q3d::status::ok);
+    EXPECT_GT(sink.spans, 0);
+    EXPECT_EQ(sink.nonzero, 0);
+    long with_depth = 0;
+    EXPECT_EQ(q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) { with_depth += sp.dz != 0; }),
+              q3d::status::ok);
+    EXPECT_GT(with_depth, 0);
+}
+
+} // namespace
