@@ -15,11 +15,13 @@
 //   *                  exact product rounded to nearest (ties toward +infinity), then wrapped.
 //   mul_sat            the same product, saturated.
 //   mul_floor          the product rounded toward -infinity (one shift; cheapest).
-//   ratio(n, d)        n/d rounded to nearest (ties away from zero), saturated; d != 0.
+//   ratio(n, d)        n/d rounded to nearest (ties away from zero), saturated, exact for all int64
+//                      n, d; d == 0 gives min() for n < 0, else max().
 //   convert<I2,F2>()   rounds to nearest (ties toward +infinity) when dropping fraction bits, saturates
 //                      when the target range is smaller. Exact when widening.
-// Cost: for I + F <= 16, all operations need only 16x16->32 multiplies (fit for per-pixel paths on a
-// Cortex-M0). For 32-bit formats, * and mul_* use a 64-bit product (per-vertex / per-triangle only).
+// Cost: for I + F <= 16, +, -, *, mul_sat, mul_floor, add_sat, sub_sat need only 32-bit operations and
+// 16x16->32 multiplies (fit for per-pixel paths on a Cortex-M0). For 32-bit formats, * and mul_* use a
+// 64-bit product (per-vertex / per-triangle only). ratio() and convert() are setup-grade (64-bit).
 //
 // Right shifts of negative values are arithmetic on every compiler q3d supports (GCC, Clang); the
 // static_assert below makes a build fail where that would not hold, so results stay bit-identical.
@@ -55,9 +57,21 @@ constexpr To saturate_to(From v, std::int64_t lo, std::int64_t hi) {
     return static_cast<To>(w < lo ? lo : (w > hi ? hi : w));
 }
 
-// Shift right by s >= 0 rounding to nearest, ties toward +infinity: floor((v + 2^(s-1)) / 2^s).
-constexpr std::int64_t shr_round(std::int64_t v, int s) {
-    return s <= 0 ? v * (std::int64_t(1) << -s) : ((v + (std::int64_t(1) << (s - 1))) >> s);
+// Shift right by s > 0 rounding to nearest, ties toward +infinity: floor((v + 2^(s-1)) / 2^s),
+// computed as floor(v / 2^s) plus the bit below the cut, so it cannot overflow for any v.
+// s <= 0 shifts left, wrapping modulo 2^64 (never needed by a q<> of <= 32 bits). Works on the
+// 32-bit type too, so 16-bit formats round with 32-bit operations only.
+template <class T>
+constexpr T shr_round_t(T v, int s) {
+    using U = std::make_unsigned_t<T>;
+    if (s <= 0) return wrap_to<T>(static_cast<U>(static_cast<U>(v) << (-s)));
+    return static_cast<T>((v >> s) + ((v >> (s - 1)) & 1));
+}
+constexpr std::int64_t shr_round(std::int64_t v, int s) { return shr_round_t<std::int64_t>(v, s); }
+
+// |v| as unsigned, exact for the most negative value.
+constexpr std::uint64_t magnitude(std::int64_t v) {
+    return v < 0 ? std::uint64_t(0) - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
 }
 
 } // namespace detail
@@ -78,6 +92,8 @@ struct q {
     static constexpr int total_bits = I + F;
     using storage = detail::int_for<I + F>;
     using wide = detail::int_for<2 * (I + F)>;
+    // The type products are formed and rounded in: 32-bit for 16-bit formats (16x16->32 only).
+    using product = std::conditional_t<(I + F <= 16), std::int32_t, std::int64_t>;
     static constexpr std::int64_t raw_max = (std::int64_t(1) << (I + F - 1)) - 1;
     static constexpr std::int64_t raw_min = -(std::int64_t(1) << (I + F - 1));
 
@@ -99,14 +115,23 @@ struct q {
         if (v < lim_lo) return min();
         return from_raw(static_cast<storage>(v * (std::int64_t(1) << F)));
     }
-    // num/den rounded to nearest (ties away from zero), saturated. den == 0 gives max() or min().
+    // num/den rounded to nearest (ties away from zero), saturated; exact for every int64 pair
+    // (unsigned long division, no overflow). den == 0 gives min() for num < 0, else max().
     [[nodiscard]] static constexpr q ratio(std::int64_t num, std::int64_t den) {
         if (den == 0) return num < 0 ? min() : max();
-        if (den < 0) { num = -num; den = -den; }
-        const std::int64_t scaled = num * (std::int64_t(1) << F);
-        const std::int64_t half = den / 2;
-        const std::int64_t r = scaled >= 0 ? (scaled + half) / den : -((-scaled + half) / den);
-        return from_raw(detail::saturate_to<storage>(r, raw_min, raw_max));
+        const bool neg = (num < 0) != (den < 0);
+        const std::uint64_t ud = detail::magnitude(den);
+        std::uint64_t quo = detail::magnitude(num) / ud, rem = detail::magnitude(num) % ud;
+        if (quo > (std::uint64_t(1) << (I - 1))) return neg ? min() : max();
+        for (int i = 0; i < F; ++i) {  // one fraction bit per step; rem < ud <= 2^63, so 2 * rem fits
+            rem <<= 1;
+            quo <<= 1;
+            if (rem >= ud) { rem -= ud; quo |= 1u; }
+        }
+        if (rem >= ud - rem) ++quo;  // 2 * rem >= ud: round half away from zero
+        if (!neg) return quo > std::uint64_t(raw_max) ? max() : from_raw(static_cast<storage>(quo));
+        if (quo > detail::magnitude(raw_min)) return min();
+        return from_raw(static_cast<storage>(-static_cast<std::int64_t>(quo)));
     }
     // 1.0, or max() when 1.0 is not representable (q1_F).
     [[nodiscard]] static constexpr q one() { return from_int(1); }
@@ -126,32 +151,43 @@ struct q {
     }
 
     friend constexpr q operator+(q a, q b) {
-        return from_raw(detail::wrap_to<storage>(std::int64_t(a.raw_value) + b.raw_value));
+        return from_raw(detail::wrap_to<storage>(static_cast<product>(product(a.raw_value) + b.raw_value)));
     }
     friend constexpr q operator-(q a, q b) {
-        return from_raw(detail::wrap_to<storage>(std::int64_t(a.raw_value) - b.raw_value));
+        return from_raw(detail::wrap_to<storage>(static_cast<product>(product(a.raw_value) - b.raw_value)));
     }
-    friend constexpr q operator-(q a) { return from_raw(detail::wrap_to<storage>(-std::int64_t(a.raw_value))); }
+    friend constexpr q operator-(q a) {
+        return from_raw(detail::wrap_to<storage>(static_cast<product>(-product(a.raw_value))));
+    }
     friend constexpr q operator*(q a, q b) {
-        return from_raw(detail::wrap_to<storage>(detail::shr_round(wide(a.raw_value) * b.raw_value, F)));
+        const product p = static_cast<product>(product(a.raw_value) * b.raw_value);
+        return from_raw(detail::wrap_to<storage>(detail::shr_round_t<product>(p, F)));
     }
     constexpr q& operator+=(q b) { return *this = *this + b; }
     constexpr q& operator-=(q b) { return *this = *this - b; }
     constexpr q& operator*=(q b) { return *this = *this * b; }
 
     friend constexpr q add_sat(q a, q b) {
-        return from_raw(detail::saturate_to<storage>(std::int64_t(a.raw_value) + b.raw_value, raw_min, raw_max));
+        return clamp_raw(static_cast<product>(product(a.raw_value) + b.raw_value));
     }
     friend constexpr q sub_sat(q a, q b) {
-        return from_raw(detail::saturate_to<storage>(std::int64_t(a.raw_value) - b.raw_value, raw_min, raw_max));
+        return clamp_raw(static_cast<product>(product(a.raw_value) - b.raw_value));
     }
     friend constexpr q mul_sat(q a, q b) {
-        // For I + F == 32 the product of two raws can reach 2^62, which still fits int64.
-        return from_raw(detail::saturate_to<storage>(
-            detail::shr_round(std::int64_t(a.raw_value) * b.raw_value, F), raw_min, raw_max));
+        // For I + F == 32 the product of two raws can reach 2^62, which still fits int64; for 16-bit
+        // formats it is at most 2^30 and stays in 32 bits.
+        const product p = static_cast<product>(product(a.raw_value) * b.raw_value);
+        return clamp_raw(detail::shr_round_t<product>(p, F));
     }
     friend constexpr q mul_floor(q a, q b) {
-        return from_raw(detail::wrap_to<storage>((wide(a.raw_value) * b.raw_value) >> F));
+        const product p = static_cast<product>(product(a.raw_value) * b.raw_value);
+        return from_raw(detail::wrap_to<storage>(static_cast<product>(p >> F)));
+    }
+
+    // A product-typed value saturated to the range.
+    [[nodiscard]] static constexpr q clamp_raw(product r) {
+        const product lo = static_cast<product>(raw_min), hi = static_cast<product>(raw_max);
+        return from_raw(static_cast<storage>(r < lo ? lo : (r > hi ? hi : r)));
     }
 
     friend constexpr bool operator==(q a, q b) { return a.raw_value == b.raw_value; }

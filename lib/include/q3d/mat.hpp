@@ -2,8 +2,8 @@
 //
 // Row-major storage, column vectors: p' = M * p, and (A * B) * p = A * (B * p), so a model-view matrix
 // is view * model. Each output element is an exact 64-bit sum of products rounded once to nearest
-// (ties toward +infinity) and wrapped to 32 bits. Cost: 64-bit multiplies; per-vertex and per-draw
-// work only, never per pixel.
+// (ties toward +infinity) and wrapped to 32 bits (the sum is formed modulo 2^64: no UB).
+// Cost: 64-bit multiplies; per-vertex and per-draw work only, never per pixel.
 #pragma once
 #include <cstdint>
 
@@ -21,8 +21,13 @@ struct mat4 {
 };
 
 namespace detail {
-constexpr q16_16 round_sum_16(std::int64_t s) {
-    return q16_16::from_raw(wrap_to<std::int32_t>(shr_round(s, 16)));
+// A 64-bit sum of products formed modulo 2^64 (exact unless the raws are near +-2^31: four products
+// of 2^62 overflow int64), rounded once to q16_16 and wrapped.
+constexpr q16_16 round_sum_16(std::uint64_t s) {
+    return q16_16::from_raw(wrap_to<std::int32_t>(shr_round(wrap_to<std::int64_t>(s), 16)));
+}
+constexpr std::uint64_t mul_u64(q16_16 a, q16_16 b) {
+    return static_cast<std::uint64_t>(std::int64_t(a.raw()) * b.raw());
 }
 } // namespace detail
 
@@ -42,8 +47,8 @@ constexpr q16_16 round_sum_16(std::int64_t s) {
     mat4 r{};
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
-            std::int64_t s = 0;
-            for (int k = 0; k < 4; ++k) s += std::int64_t(a.m[i][k].raw()) * b.m[k][j].raw();
+            std::uint64_t s = 0;
+            for (int k = 0; k < 4; ++k) s += detail::mul_u64(a.m[i][k], b.m[k][j]);
             r.m[i][j] = detail::round_sum_16(s);
         }
     return r;
@@ -53,8 +58,8 @@ constexpr q16_16 round_sum_16(std::int64_t s) {
     mat3 r{};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            std::int64_t s = 0;
-            for (int k = 0; k < 3; ++k) s += std::int64_t(a.m[i][k].raw()) * b.m[k][j].raw();
+            std::uint64_t s = 0;
+            for (int k = 0; k < 3; ++k) s += detail::mul_u64(a.m[i][k], b.m[k][j]);
             r.m[i][j] = detail::round_sum_16(s);
         }
     return r;
@@ -64,8 +69,8 @@ constexpr q16_16 round_sum_16(std::int64_t s) {
     const q16_16 in[4] = {v.x, v.y, v.z, v.w};
     q16_16 out[4]{};
     for (int i = 0; i < 4; ++i) {
-        std::int64_t s = 0;
-        for (int k = 0; k < 4; ++k) s += std::int64_t(a.m[i][k].raw()) * in[k].raw();
+        std::uint64_t s = 0;
+        for (int k = 0; k < 4; ++k) s += detail::mul_u64(a.m[i][k], in[k]);
         out[i] = detail::round_sum_16(s);
     }
     return {out[0], out[1], out[2], out[3]};
@@ -75,8 +80,8 @@ constexpr q16_16 round_sum_16(std::int64_t s) {
     const q16_16 in[3] = {v.x, v.y, v.z};
     q16_16 out[3]{};
     for (int i = 0; i < 3; ++i) {
-        std::int64_t s = 0;
-        for (int k = 0; k < 3; ++k) s += std::int64_t(a.m[i][k].raw()) * in[k].raw();
+        std::uint64_t s = 0;
+        for (int k = 0; k < 3; ++k) s += detail::mul_u64(a.m[i][k], in[k]);
         out[i] = detail::round_sum_16(s);
     }
     return {out[0], out[1], out[2]};
