@@ -1,0 +1,75 @@
+// q3d/geometry/transform.hpp - the per-draw matrices and the per-vertex position transform.
+//
+// make_transform composes, once per draw, the matrices that take a mesh's raw q2_14 positions
+// (value = raw / 16384) straight to view and clip space, the mesh scale folded in:
+//     model_view = view * model * diag(scale, scale, scale, 1)
+//     mvp        = projection * model_view
+// (column vectors, p' = M p, see mat.hpp). Each product rounds every element once to nearest
+// (q16_16, 2^-17 absolute), so a mesh scale far below 1 costs relative precision in the folded matrix:
+// keep meshes' scale and the scene's units near 1 (a vertex is then within a few 2^-16 of exact).
+//
+// transform_point applies such a matrix to one q2_14 position with an exact 64-bit sum and one rounding
+// (to nearest, ties toward +infinity), saturating to the q16_16 range instead of wrapping, so an
+// absurdly distant vertex is pinned to the edge of the range, never wrapped to the other side.
+// Measured (tests/geometry/test_transform.cpp, 10^5 seeded random matrices and positions): within
+// 0.5 LSB of the exact product, i.e. correctly rounded.
+// Cost: 12 multiplies of 32x16 -> 64 bits per vertex (per-vertex work; never per pixel).
+#pragma once
+#include <cstdint>
+
+#include "q3d/fixed.hpp"
+#include "q3d/geometry/wide.hpp"
+#include "q3d/mat.hpp"
+#include "q3d/mesh.hpp"
+#include "q3d/vec.hpp"
+
+namespace q3d {
+
+struct draw_transform {
+    mat4 model_view;  // raw mesh position -> view space (for the shading code: normals, lights)
+    mat4 mvp;         // raw mesh position -> clip space
+};
+
+// diag(s, s, s, 1).
+[[nodiscard]] constexpr mat4 scale_matrix(q16_16 s) {
+    mat4 r = identity4();
+    r.m[0][0] = r.m[1][1] = r.m[2][2] = s;
+    return r;
+}
+
+// A translation by t.
+[[nodiscard]] constexpr mat4 translation_matrix(vec3_16 t) {
+    mat4 r = identity4();
+    r.m[0][3] = t.x;
+    r.m[1][3] = t.y;
+    r.m[2][3] = t.z;
+    return r;
+}
+
+[[nodiscard]] constexpr draw_transform make_transform(const mesh& m, const mat4& model, const mat4& view,
+                                                      const mat4& projection) {
+    draw_transform t{};
+    t.model_view = view * (model * scale_matrix(m.scale));
+    t.mvp = projection * t.model_view;
+    return t;
+}
+
+// M * (x, y, z, 1) for a q2_14 position p[0..3); result in q16_16.
+[[nodiscard]] constexpr vec4_16 transform_point(const mat4& m, const std::int16_t* p) {
+    std::int32_t out[4]{};
+    for (int i = 0; i < 4; ++i) {
+        // q16_16 * q2_14 has 30 fraction bits; the translation column is lifted to match.
+        const std::int64_t s = std::int64_t(m.m[i][0].raw()) * p[0] + std::int64_t(m.m[i][1].raw()) * p[1] +
+                               std::int64_t(m.m[i][2].raw()) * p[2] +
+                               std::int64_t(m.m[i][3].raw()) * (std::int64_t(1) << 14);
+        out[i] = geo::sat32(detail::shr_round(s, 14));
+    }
+    return {q16_16::from_raw(out[0]), q16_16::from_raw(out[1]), q16_16::from_raw(out[2]), q16_16::from_raw(out[3])};
+}
+
+// Vertex i of mesh m through M (m.positions must hold it).
+[[nodiscard]] constexpr vec4_16 transform_vertex(const mat4& m, const mesh& me, std::uint32_t i) {
+    return transform_point(m, me.positions + 3 * static_cast<std::size_t>(i));
+}
+
+} // namespace q3d
