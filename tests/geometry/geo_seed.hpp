@@ -1,22 +1,7 @@
-// The seed of a random sweep: Q3D_SEED from the environment replays a run, else a fresh one. Printed
-// either way, so a failure can be replayed with Q3D_SEED=<printed value>.
+// The seed of a geometry sweep: the suite's shared helper (tests/support/q3d_seed.hpp).
 #pragma once
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <random>
+#include "q3d_seed.hpp"
 
 namespace geo_test {
-
-inline std::uint32_t seed(const char* what) {
-    std::uint32_t s = 0;
-    if (const char* env = std::getenv("Q3D_SEED"); env != nullptr && *env != '\0') {
-        s = static_cast<std::uint32_t>(std::strtoul(env, nullptr, 0));
-    } else {
-        s = std::random_device{}();
-    }
-    std::printf("%s: seed %u (replay with Q3D_SEED=%u)\n", what, s, s);
-    return s;
-}
-
+using q3d_test::seed;
 } // namespace geo_test

@@ -4,7 +4,7 @@
 # The measurements shared by the tests and the report.
 add_library(q3d_math_measure STATIC measure.cpp)
 target_link_libraries(q3d_math_measure PUBLIC q3d::q3d)
-target_include_directories(q3d_math_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(q3d_math_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 q3d_warnings(q3d_math_measure)
 
 foreach(what fixed vecmat isqrt recip rsqrt normalize trig pow rotation clamp)

@@ -11,21 +11,13 @@
 #include <vector>
 
 #include "q3d/pixel.hpp"
+#include "q3d_seed.hpp"
 #include "q3d/raster/span.hpp"
 #include "q3d/target.hpp"
 
 namespace raster_test {
 
-inline std::uint32_t seed(const char* what) {
-    std::uint32_t s = 0;
-    if (const char* env = std::getenv("Q3D_SEED"); env != nullptr && *env != '\0') {
-        s = static_cast<std::uint32_t>(std::strtoul(env, nullptr, 0));
-    } else {
-        s = std::random_device{}();
-    }
-    std::printf("%s: seed %u (replay with Q3D_SEED=%u)\n", what, s, s);
-    return s;
-}
+using q3d_test::seed;
 
 // A target over `area` counting writes per pixel and remembering the last value written.
 template <class Format = q3d::gray8>
