@@ -34,7 +34,13 @@ struct render_options {
 // all three channels). False + err on a bad option or a library status.
 bool render(const host_mesh& mesh, const render_options& opt, image_rgb& out, std::string& err);
 
-// The overdraw view as a gray image: the exact count of fragments written per pixel, saturated at 255.
+// The overdraw view as a gray image: the exact count of fragments written per pixel (fragments that
+// pass the depth test and are stored), saturated at 255.
 bool render_overdraw(const host_mesh& mesh, const render_options& opt, image_gray& out, std::string& err);
+
+// Views (render/views.hpp): overdraw and depth are gray in all three channels; normals maps the
+// interpolated, normalised view-space normal n to round((n + 1) * 127.5) per channel.
+// Shaded frames are drawn with a 16-bit depth buffer (nearer wins, strictly) and a vertex cache;
+// k is 0..8 (q3d::shade::max_segment_k), the budget 0..255 LSB (adaptive uses k <= 6).
 
 } // namespace q3d::sim

@@ -1,0 +1,74 @@
+// host_sim/render/scene_setup.cpp - see scene_setup.hpp.
+#include "render/scene_setup.hpp"
+
+#include "q3d/geometry/camera.hpp"
+#include "q3d/geometry/projection.hpp"
+#include "q3d/math/rotation.hpp"
+
+namespace q3d::sim {
+
+namespace {
+q16_16 q(int num, int den) { return q16_16::ratio(num, den); }
+
+} // namespace
+
+bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s, std::string& err) {
+    s.mesh = hm.view();
+    s.lights = shade::light_set<scene_max_lights>{};
+    if (p.width <= 0 || p.height <= 0) {
+        err = "bad frame size";
+        return false;
+    }
+    mat4 view{}, proj{};
+    const vec3_16 eye{q(0, 1), q(0, 1), q(31, 10)}, target{q(0, 1), q(0, 1), q(0, 1)}, up{q(0, 1), q(1, 1), q(0, 1)};
+    if (look_at(eye, target, up, view) != status::ok) {
+        err = "camera setup failed";
+        return false;
+    }
+    if (perspective(degrees(40), q(p.width, p.height), q(1, 2), q(10, 1), proj) != status::ok) {
+        err = "projection setup failed";
+        return false;
+    }
+    // Undo the mesh's scale so the fitted [-1, 1] positions are the unit-size model.
+    const q16_16 unfit = s.mesh.scale.raw() > 0 ? q16_16::ratio(65536, s.mesh.scale.raw()) : q16_16::one();
+    const mat4 model = rotation_y(p.turn) * scale_matrix(unfit);
+    s.st = shade::rigid_shade_transform(make_transform(s.mesh, model, view, proj), 12);
+
+    shade::light dir{};
+    dir.kind = shade::light_kind::directional;
+    dir.vector = {q(-1, 1), q(1, 1), q(1, 1)};
+    dir.color = {210, 210, 200};
+    s.lights.add(dir);
+    if (p.point_light) {
+        shade::light pt{};
+        pt.kind = shade::light_kind::point;
+        pt.vector = {q(3, 2), q(1, 1), q(-8, 5)};  // view space: up right, 1.5 units in front of the mesh
+        pt.color = {170, 150, 120};
+        s.lights.add(pt);
+    }
+    s.lights.ambient = {255, 255, 255};
+    s.lights.viewer = p.local_viewer ? shade::viewer_kind::local : shade::viewer_kind::infinite;
+    s.mat.ambient = {28, 24, 22};
+    s.mat.diffuse = {200, 130, 96};
+    s.mat.specular = {170, 170, 170};
+    s.mat.shininess = p.shininess;
+    if (shade::prepare(s.lights, s.mat, s.st.position_frac_bits, s.lt) != status::ok) {
+        err = "shininess must be 1.." + std::to_string(shade::max_shininess);
+        return false;
+    }
+    s.cfg.width = p.width;
+    s.cfg.height = p.height;
+    s.cfg.raster.sub_bits = 4;
+    s.cfg.raster.clip = rect{0, 0, p.width, p.height};
+    s.cfg.raster.cull = p.cull_back ? cull_mode::back : cull_mode::none;
+    const int bits = shade::recommended_specular_bits(p.shininess);
+    s.spec_storage.assign(shade::specular_table::entries_for(bits), 0);
+    if (shade::prepare_specular(s.spec, s.spec_storage.data(), s.spec_storage.size(), bits, p.shininess) !=
+        status::ok) {
+        err = "specular table setup failed";
+        return false;
+    }
+    return true;
+}
+
+} // namespace q3d::sim

@@ -1,0 +1,17 @@
+// q3d/shade/all.hpp - all of the shading: lights, materials, the five modes (see q3d/shade/*.hpp).
+#pragma once
+#include "q3d/shade/adaptive.hpp"
+#include "q3d/shade/adaptive_shader.hpp"
+#include "q3d/shade/combined.hpp"
+#include "q3d/shade/draw.hpp"
+#include "q3d/shade/evaluate.hpp"
+#include "q3d/shade/flat.hpp"
+#include "q3d/shade/gouraud.hpp"
+#include "q3d/shade/intensity.hpp"
+#include "q3d/shade/light.hpp"
+#include "q3d/shade/select.hpp"
+#include "q3d/shade/setup.hpp"
+#include "q3d/shade/smooth.hpp"
+#include "q3d/shade/specular.hpp"
+#include "q3d/shade/vertex.hpp"
+#include "q3d/shade/writer.hpp"

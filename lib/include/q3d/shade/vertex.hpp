@@ -1,0 +1,123 @@
+// q3d/shade/vertex.hpp - the vertex stage of the shading modes: what each mode puts in the varyings.
+//
+// Varying layouts (the span shaders read them; |v| <= 32767 as raster/span.hpp requires):
+//   smooth (phong, combined, adaptive):  v[0..2] view-space unit normal, q2_14;
+//       with point lights or a local viewer also v[3..5] view-space position with
+//       position_frac_bits fraction bits (q(16-F).F, saturated to +-32767: keep the scene within
+//       +-2^(15-F) units of the eye, +-8 at the default F = 12). In the kernels a position is
+//       v >> 8, i.e. 2^-(F+8) units, the units of lighting::point[].p.
+//   gouraud: v[0..2] the r, g, b intensity of the lit vertex, 8.7 (<= 32640, rounded to nearest).
+//   flat: none; the colour is set per triangle.
+// The view-space normal is normal_matrix * n, normalised (64-bit, math's normalize): pass the linear
+// part of model_view for rotations and uniform scales, the inverse transpose for anything else.
+// Mesh without normals: the smooth and gouraud stages use normal_default (+z) for every vertex.
+// Cost: per vertex, 64-bit (setup class), never per pixel.
+#pragma once
+#include <cstdint>
+
+#include "q3d/geometry/transform.hpp"
+#include "q3d/geometry/vertex.hpp"
+#include "q3d/math/normalize.hpp"
+#include "q3d/mesh.hpp"
+#include "q3d/shade/evaluate.hpp"
+
+namespace q3d::shade {
+
+inline constexpr int normal_varyings = 3;
+
+template <unsigned Features>
+inline constexpr int smooth_varyings = needs_position(Features) ? 6 : 3;
+inline constexpr int gouraud_varyings = 3;
+
+struct shade_transform {
+    draw_transform xf;      // model_view and mvp, from make_transform (geometry/transform.hpp)
+    mat3 normal_matrix;     // raw mesh normal -> view-space direction (any scale)
+    int position_frac_bits = 12;
+};
+
+// shade_transform for a rigid or uniformly scaled model: normal_matrix = linear part of model_view.
+[[nodiscard]] constexpr shade_transform rigid_shade_transform(const draw_transform& xf, int position_frac_bits = 12) {
+    return {xf, linear_part(xf.model_view), position_frac_bits};
+}
+
+// The view-space unit normal of vertex i (normal_default when the mesh has none).
+[[nodiscard]] constexpr vec3_n view_normal(const mesh& m, const shade_transform& st, std::uint32_t i) {
+    if (m.normals == nullptr) return normal_default;
+    const std::int16_t* n = m.normals + 3 * static_cast<std::size_t>(i);
+    std::int32_t r[3]{};
+    for (int row = 0; row < 3; ++row) {
+        const std::int64_t s = std::int64_t(st.normal_matrix.m[row][0].raw()) * n[0] +
+                               std::int64_t(st.normal_matrix.m[row][1].raw()) * n[1] +
+                               std::int64_t(st.normal_matrix.m[row][2].raw()) * n[2];
+        r[row] = static_cast<std::int32_t>(s >> 16);  // direction only: any common scale will do
+    }
+    return normalize(vec3_16{q16_16::from_raw(r[0]), q16_16::from_raw(r[1]), q16_16::from_raw(r[2])});
+}
+
+// The view-space position of vertex i in kernel units 2^-(F+8), and the saturated varying (q(16-F).F).
+struct view_point {
+    std::int32_t kernel[3];
+    std::int32_t varying[3];
+};
+
+[[nodiscard]] constexpr view_point view_position(const mesh& m, const shade_transform& st, std::uint32_t i) {
+    const vec4_16 p = transform_vertex(st.xf.model_view, m, i);
+    const std::int32_t raw[3] = {p.x.raw(), p.y.raw(), p.z.raw()};
+    view_point out{};
+    for (int c = 0; c < 3; ++c) {
+        const std::int64_t k = q3d::detail::shr_round(raw[c], 16 - (st.position_frac_bits + 8));
+        out.kernel[c] = static_cast<std::int32_t>(k > INT32_MAX ? INT32_MAX : (k < -INT32_MAX ? -INT32_MAX : k));
+        const std::int64_t v = q3d::detail::shr_round(raw[c], 16 - st.position_frac_bits);
+        out.varying[c] = static_cast<std::int32_t>(v > 32767 ? 32767 : (v < -32767 ? -32767 : v));
+    }
+    return out;
+}
+
+// Vertex hook of the smooth modes (geometry/pipeline.hpp): clip position, normal (and position).
+template <unsigned Features>
+struct smooth_vertex {
+    static constexpr int nv = smooth_varyings<Features>;
+    const mesh* m;
+    const shade_transform* st;
+
+    [[nodiscard]] constexpr clip_vertex<nv> operator()(std::uint32_t i) const {
+        clip_vertex<nv> cv{};
+        cv.pos = transform_vertex(st->xf.mvp, *m, i);
+        const vec3_n n = view_normal(*m, *st, i);
+        cv.v[0] = n.x.raw();
+        cv.v[1] = n.y.raw();
+        cv.v[2] = n.z.raw();
+        if constexpr (nv == 6) {
+            const view_point p = view_position(*m, *st, i);
+            for (int c = 0; c < 3; ++c) cv.v[3 + c] = p.varying[c];
+        }
+        return cv;
+    }
+};
+
+// Vertex hook of gouraud: the lighting formula evaluated at the vertex, as 8.7 intensities.
+template <unsigned Features, int MaxLights, class Spec = specular_table>
+struct gouraud_vertex {
+    const mesh* m;
+    const shade_transform* st;
+    const lighting<MaxLights>* lt;
+    const Spec* spec;
+
+    [[nodiscard]] clip_vertex<gouraud_varyings> operator()(std::uint32_t i) const {
+        clip_vertex<gouraud_varyings> cv{};
+        cv.pos = transform_vertex(st->xf.mvp, *m, i);
+        const vec3_n n = view_normal(*m, *st, i);
+        std::int32_t p[3] = {0, 0, 0};
+        if constexpr (needs_position(Features)) {
+            const view_point vp = view_position(*m, *st, i);
+            for (int c = 0; c < 3; ++c) p[c] = vp.kernel[c];
+        }
+        const rgb_intensity I = light_at<Features>(*lt, *spec, n, p);
+        cv.v[0] = static_cast<std::int32_t>((I.r + 256u) >> 9);
+        cv.v[1] = static_cast<std::int32_t>((I.g + 256u) >> 9);
+        cv.v[2] = static_cast<std::int32_t>((I.b + 256u) >> 9);
+        return cv;
+    }
+};
+
+} // namespace q3d::shade

@@ -1,0 +1,24 @@
+# Shading tests (issue 4). Lib-level tests need only q3d; the scene-level ones (targets against the
+# double reference, bands, formats, views) need the host library.
+#   q3d_shade_lighting   the formula at single points: extremes, saturation, the specular table
+#   q3d_shade_kernels    span kernels: k = 0 == phong, drift on the longest span, short spans, depth
+#   q3d_shade_adaptive   the error bound: choose_k and the measured error of the k it picks
+#   q3d_shade_scenes     the issue's targets on sphere, torus, teapot, bunny vs the double reference
+# Random sweeps print their seed; Q3D_SEED=N replays one.
+foreach(what lighting kernels adaptive)
+  q3d_test(q3d_shade_${what} test_${what}.cpp)
+  q3d_warnings(q3d_shade_${what})
+endforeach()
+if(TARGET q3d_host)
+  q3d_test(q3d_shade_scenes test_scenes.cpp)
+  target_link_libraries(q3d_shade_scenes PRIVATE q3d_host)
+endif()
+
+# A program that draws with gouraud only; its symbols must hold no Phong code (per-pixel
+# normalisation, pow, the smooth kernels).
+add_executable(q3d_shade_gouraud_only gouraud_only.cpp)
+target_link_libraries(q3d_shade_gouraud_only PRIVATE q3d::q3d)
+q3d_warnings(q3d_shade_gouraud_only)
+add_test(NAME q3d_shade_gouraud_links_no_phong
+         COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:q3d_shade_gouraud_only> -DNM=${CMAKE_NM}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_phong.cmake)

@@ -1,0 +1,252 @@
+// The lighting formula at single points (q3d/shade/evaluate.hpp) against double, and its extremes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "shade_test_util.hpp"
+
+using namespace q3d;
+using namespace q3d::shade;
+using shade_test::n14;
+using shade_test::v16;
+
+namespace {
+
+struct rig {
+    light_set<4> ls;
+    material mat;
+    lighting<4> lt;
+    std::vector<std::uint16_t> storage;
+    specular_table spec;
+    explicit rig(int shininess = 32)
+        : storage(specular_table::entries_for(recommended_specular_bits(shininess))) {
+        mat.shininess = shininess;
+        light d;
+        d.vector = v16(0, 0, 1);
+        (void)ls.add(d);
+        EXPECT_EQ(prepare(ls, mat, 12, lt), status::ok);
+        EXPECT_EQ(prepare_specular(spec, storage.data(), storage.size(), recommended_specular_bits(shininess),
+                                   shininess),
+                  status::ok);
+    }
+    void reprepare() {
+        ASSERT_EQ(prepare(ls, mat, 12, lt), status::ok);
+        ASSERT_EQ(prepare_specular(spec, storage.data(), storage.size(), recommended_specular_bits(mat.shininess),
+                                   mat.shininess),
+                  status::ok);
+    }
+    rgb_intensity at(vec3_n n, const std::int32_t* p = nullptr) const {
+        static const std::int32_t zero[3] = {0, 0, 0};
+        return light_at<all_features>(lt, spec, n, p ? p : zero);
+    }
+};
+
+double ch(std::uint32_t v) { return v / 65536.0; }
+
+// The formula in double for one directional light (V = +z) and the rig's material.
+double expect_dir(const rig& r, int c, const double n[3], const double l[3]) {
+    const double md[3] = {double(r.mat.diffuse.r), double(r.mat.diffuse.g), double(r.mat.diffuse.b)};
+    const double ms[3] = {double(r.mat.specular.r), double(r.mat.specular.g), double(r.mat.specular.b)};
+    const double ma[3] = {double(r.mat.ambient.r), double(r.mat.ambient.g), double(r.mat.ambient.b)};
+    const double ln = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+    const double L[3] = {l[0] / ln, l[1] / ln, l[2] / ln};
+    double H[3] = {L[0], L[1], L[2] + 1.0};
+    const double hn = std::sqrt(H[0] * H[0] + H[1] * H[1] + H[2] * H[2]);
+    for (double& h : H) h /= hn;
+    const double ndl = n[0] * L[0] + n[1] * L[1] + n[2] * L[2];
+    const double ndh = n[0] * H[0] + n[1] * H[1] + n[2] * H[2];
+    const double s = ndl > 0 && ndh > 0 ? std::pow(ndh, r.mat.shininess) : 0.0;
+    return std::min(255.0, ma[c] + md[c] * std::max(0.0, ndl) + ms[c] * s);
+}
+
+} // namespace
+
+TEST(ShadeSetup, RejectsBadInput) {
+    light_set<2> ls;
+    material m;
+    lighting<2> lt;
+    m.shininess = 0;
+    EXPECT_EQ(prepare(ls, m, 12, lt), status::bad_argument);
+    m.shininess = max_shininess + 1;
+    EXPECT_EQ(prepare(ls, m, 12, lt), status::bad_argument);
+    m.shininess = 32;
+    light zero;
+    zero.vector = v16(0, 0, 0);
+    ASSERT_TRUE(ls.add(zero));
+    EXPECT_EQ(prepare(ls, m, 12, lt), status::bad_argument);
+    ls.count = 3;  // more than the capacity
+    EXPECT_EQ(prepare(ls, m, 12, lt), status::bad_argument);
+    EXPECT_EQ(prepare(light_set<2>{}, m, 15, lt), status::bad_argument);
+    light_set<2> full;
+    EXPECT_TRUE(full.add(light{}));
+    EXPECT_TRUE(full.add(light{}));
+    EXPECT_FALSE(full.add(light{}));  // the compile-time capacity
+    EXPECT_EQ(full.count, 2);
+    specular_table t;
+    std::uint16_t buf[40];
+    EXPECT_EQ(prepare_specular(t, buf, 40, 4, 8), status::bad_argument);  // bits below 5
+    EXPECT_EQ(prepare_specular(t, buf, 40, 5, 0), status::bad_argument);
+}
+
+TEST(ShadeSetup, FeaturesFollowTheScene) {
+    rig r;
+    EXPECT_EQ(r.lt.features, feature_specular);
+    r.mat.specular = {0, 0, 0};
+    r.reprepare();
+    EXPECT_EQ(r.lt.features, 0u);
+    light p;
+    p.kind = light_kind::point;
+    p.vector = v16(1, 1, -1);
+    ASSERT_TRUE(r.ls.add(p));
+    r.ls.viewer = viewer_kind::local;
+    r.reprepare();
+    EXPECT_EQ(r.lt.features, feature_point_lights | feature_local_viewer);
+}
+
+// Normals of exactly +-1.0 along the light: full diffuse and the peak of the highlight.
+TEST(ShadeLighting, AxisNormals) {
+    rig r;
+    const rgb_intensity up = r.at(n14(0, 0, 16384));
+    const double n[3] = {0, 0, 1}, l[3] = {0, 0, 1};
+    EXPECT_NEAR(ch(up.r), expect_dir(r, 0, n, l), 0.02);
+    const rgb_intensity down = r.at(n14(0, 0, -16384));  // light behind the surface: ambient only
+    EXPECT_NEAR(ch(down.r), r.mat.ambient.r, 0.01);
+    EXPECT_NEAR(ch(down.g), r.mat.ambient.g, 0.01);
+    const rgb_intensity side = r.at(n14(16384, 0, 0));  // grazing: N.L = 0, no diffuse, gated highlight
+    EXPECT_NEAR(ch(side.b), r.mat.ambient.b, 0.01);
+    const rgb_intensity neg = r.at(n14(-16384, 0, 0));
+    EXPECT_EQ(neg.r, side.r);
+}
+
+// Grazing light and light just behind: continuous at N.L = 0 for diffuse, no highlight past it.
+TEST(ShadeLighting, GrazingAndBehind) {
+    rig r;
+    for (int z = -40; z <= 40; ++z) {
+        const double a = z * 1e-4;  // radians around the terminator
+        const double n[3] = {std::cos(a), 0, std::sin(a)}, l[3] = {0, 0, 1};
+        const vec3_n nn = n14(int(std::lround(n[0] * 16384)), 0, int(std::lround(n[2] * 16384)));
+        const double nd[3] = {nn.x.raw() / 16384.0, 0, nn.z.raw() / 16384.0};
+        const rgb_intensity I = r.at(nn);
+        EXPECT_NEAR(ch(I.r), expect_dir(r, 0, nd, l), 0.05) << "angle " << a;
+        if (nn.z.raw() <= 0) {
+            EXPECT_NEAR(ch(I.r), r.mat.ambient.r, 0.01);
+        }
+    }
+}
+
+// Shininess 1 and the maximum, over a sweep of normals: error against double at the same quantised
+// normal (measured max printed: 0.01 LSB at n = 1 .. 0.4 at 256, 1.4 at 1024).
+TEST(ShadeLighting, ShininessExtremesAgainstDouble) {
+    std::mt19937 rng(shade_test::seed("ShininessExtremesAgainstDouble"));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int n : {1, 2, 8, 32, 128, 256, max_shininess}) {
+        rig r(n);
+        double worst = 0.0;
+        for (int i = 0; i < 20000; ++i) {
+            double v[3] = {u(rng) * 0.3, u(rng) * 0.3, 1.0};
+            if (i % 2) v[2] = u(rng);
+            const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            const vec3_n q = n14(int(std::lround(v[0] / len * 16384)), int(std::lround(v[1] / len * 16384)),
+                                 int(std::lround(v[2] / len * 16384)));
+            // Compare against double at the quantised normal: only the formula's arithmetic is measured.
+            const double qn[3] = {q.x.raw() / 16384.0, q.y.raw() / 16384.0, q.z.raw() / 16384.0};
+            const double ql = std::sqrt(qn[0] * qn[0] + qn[1] * qn[1] + qn[2] * qn[2]);
+            const double nd[3] = {qn[0] / ql, qn[1] / ql, qn[2] / ql}, l[3] = {0, 0, 1};
+            const rgb_intensity I = r.at(q);
+            worst = std::max(worst, std::fabs(ch(I.r) - expect_dir(r, 0, nd, l)));
+        }
+        std::printf("shininess %4d: max |lib - double| = %.3f LSB\n", n, worst);
+        // At n = 1024 the q2_14 rounding of N and H (~3e-5) times the slope n dominates.
+        EXPECT_LE(worst, n <= 256 ? 0.6 : 2.0) << "shininess " << n;
+    }
+}
+
+// Many lights: the sum saturates at 255 and never wraps.
+TEST(ShadeLighting, ManyLightsSaturate) {
+    light_set<16> ls;
+    for (int i = 0; i < 16; ++i) {
+        light l;
+        l.vector = v16(0.01 * i, 0, 1);
+        l.color = {255, 255, 255};
+        ASSERT_TRUE(ls.add(l));
+    }
+    material m;
+    m.ambient = m.diffuse = m.specular = {255, 255, 255};
+    m.shininess = 1;
+    lighting<16> lt;
+    ASSERT_EQ(prepare(ls, m, 12, lt), status::ok);
+    std::vector<std::uint16_t> st(specular_table::entries_for(8));
+    specular_table spec;
+    ASSERT_EQ(prepare_specular(spec, st.data(), st.size(), 8, 1), status::ok);
+    const std::int32_t p[3] = {0, 0, 0};
+    const rgb_intensity I = light_at<feature_specular>(lt, spec, n14(0, 0, 16384), p);
+    EXPECT_EQ(I.r, intensity_full);
+    EXPECT_EQ(I.g, intensity_full);
+    EXPECT_EQ(channel_of(I.b), 255u);
+    EXPECT_EQ(pack<rgb565>(I), rgb565::from_rgb8(255, 255, 255));
+}
+
+// A point light at the surface point itself (inside the mesh): L is the zero vector, which
+// normalises to +z; defined, no UB, within range.
+TEST(ShadeLighting, PointLightAtTheSurface) {
+    rig r;
+    light p;
+    p.kind = light_kind::point;
+    p.vector = v16(0.5, -0.25, -3);
+    r.ls.count = 0;
+    ASSERT_TRUE(r.ls.add(p));
+    r.reprepare();
+    const std::int32_t at[3] = {r.lt.point[0].p[0], r.lt.point[0].p[1], r.lt.point[0].p[2]};
+    const rgb_intensity I = r.at(n14(0, 16384, 0), at);
+    EXPECT_LE(I.r, intensity_full);
+    EXPECT_GE(ch(I.r), r.mat.ambient.r - 0.01);
+    // Just off the point, on the lit side: full diffuse (N = L).
+    const std::int32_t below[3] = {at[0], at[1] - 4096, at[2]};
+    const rgb_intensity J = r.at(n14(0, 16384, 0), below);
+    const double n[3] = {0, 1, 0}, l[3] = {0, 1, 0};
+    (void)n;
+    (void)l;
+    EXPECT_NEAR(ch(J.g), std::min(255.0, r.mat.ambient.g + r.mat.diffuse.g * 1.0 +
+                                             r.mat.specular.g * std::pow(std::sqrt(0.5), r.mat.shininess)),
+                0.1);
+}
+
+// specular_lookup against pow over every third 2^-20 input at 12 bits and at the recommended bits:
+// the measured bound per n (printed; docs/shading.md).
+TEST(ShadeSpecular, TableErrorAgainstPow) {
+    for (int n : {1, 8, 32, 128, 256, 1024}) {
+      for (int bits : {12, recommended_specular_bits(n)}) {
+        std::vector<std::uint16_t> st(specular_table::entries_for(bits));
+        specular_table t;
+        ASSERT_EQ(prepare_specular(t, st.data(), st.size(), bits, n), status::ok);
+        double worst = 0.0;
+        for (std::uint32_t x = 0; x <= (1u << 20); x += 3)
+            worst = std::max(worst, std::fabs(specular_lookup(t, x) / 32768.0 - std::pow(x / 1048576.0, n)));
+        std::printf("t^%d, %d-bit table, 2^-20 input: max error %.3g of full scale (%.3f LSB at 255)\n", n, bits,
+                    worst, worst * 255);
+        if (bits == recommended_specular_bits(n) || n <= 128) {
+            EXPECT_LE(worst * 255, 0.06) << n;
+        }
+        EXPECT_EQ(specular_lookup(t, 1u << 20), 32768u);
+        EXPECT_EQ(specular_lookup(t, 0xFFFFFFFFu), 32768u);  // saturates
+      }
+    }
+}
+
+// unit_of over boundary values: unit length within 2 LSB of q2_14, never outside [-1, 1].
+TEST(ShadeLighting, UnitOfBoundaries) {
+    const std::int32_t vals[] = {0, 1, -1, 2, 32767, -32767, 32768, 65535, 1 << 30, -(1 << 30), INT32_MAX, INT32_MIN + 1, 12345678};
+    for (std::int32_t x : vals)
+        for (std::int32_t y : vals)
+            for (std::int32_t z : vals) {
+                const vec3_n u = q3d::shade::detail::unit_of(x, y, z);
+                const double l = std::sqrt(double(u.x.raw()) * u.x.raw() + double(u.y.raw()) * u.y.raw() +
+                                           double(u.z.raw()) * u.z.raw());
+                if (x == 0 && y == 0 && z == 0) {
+                    EXPECT_EQ(u, normal_default);
+                } else {
+                    EXPECT_NEAR(l, 16384.0, 3.0) << x << " " << y << " " << z;
+                }
+            }
+}
