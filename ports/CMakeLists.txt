@@ -16,11 +16,13 @@ if(Q3D_INSTALL)
   endforeach()
 endif()
 
+# pkg-config answers for the build machine: a cross build would find the host's libgpiod, so the Linux
+# transport is built natively only (on the Pi itself, or a host; see docs/panels.md).
 find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
+if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING)
   pkg_check_modules(Q3D_GPIOD IMPORTED_TARGET libgpiod)
 endif()
-if(Q3D_GPIOD_FOUND)
+if(Q3D_GPIOD_FOUND AND TARGET PkgConfig::Q3D_GPIOD)
   # The libgpiod API changed completely in 2.0: detect the major version at configure time.
   string(REGEX MATCH "^[0-9]+" Q3D_GPIOD_MAJOR "${Q3D_GPIOD_VERSION}")
   message(STATUS "q3d: libgpiod ${Q3D_GPIOD_VERSION} found: building q3d_port_linux (API ${Q3D_GPIOD_MAJOR}.x)")

@@ -6,8 +6,11 @@
 #                         linked; check_objects.sh looks at its symbols)
 #   q3d_firmware_scene    renders fixed scenes in every mode and prints their hashes; check_cross.sh
 #                         compares x86-64, aarch64, armhf (qemu-user), Cortex-M0 and M4F (qemu-system-arm)
+# The panel drivers are header-only; firmware includes them straight from ports/.
+set(q3d_fw_ports_include ${PROJECT_SOURCE_DIR}/ports/include ${PROJECT_SOURCE_DIR}/ports/mcu/include)
 add_library(q3d_firmware_api STATIC firmware_api.cpp)
 target_link_libraries(q3d_firmware_api PRIVATE q3d::q3d)
+target_include_directories(q3d_firmware_api PRIVATE ${q3d_fw_ports_include})
 q3d_warnings(q3d_firmware_api)
 
 set(q3d_fw_link "")

@@ -36,7 +36,8 @@ done
 # Gouraud-only firmware: the per-pixel Phong machinery must not be linked.
 prog="$build/tests/firmware/q3d_firmware_gouraud"
 [ -f "$prog" ] || { echo "check_objects: missing $prog"; exit 1; }
-phong=$($nm -C "$prog" | grep -iE 'phong|combined|adaptive|normalize_n|pow_unit|pow_table' || true)
+# Functions only (text symbols): a default-constructed table object is data, not Phong code.
+phong=$($nm -C --defined-only "$prog" | awk '$2 ~ /^[TtWw]$/' | grep -iE 'phong|combined|adaptive|normalize_n|pow_unit|pow_table|smooth' || true)
 if [ -n "$phong" ]; then
     echo "check_objects: the Gouraud-only program links Phong code:"; echo "$phong" | head -20 | sed 's/^/    /'
     bad=1

@@ -1,17 +1,32 @@
-// A whole firmware program that renders with Gouraud shading only. check_objects.sh verifies that its
-// linked image contains no Phong code (per-pixel normalisation, pow): "a scene pays only for the
-// features it uses".
+// A whole firmware program that renders with Gouraud shading only: a lit sphere in 8-line bands of a
+// 240x240 frame, about 5 KiB of band RAM. check_objects.sh verifies that its linked image contains no
+// Phong code (per-pixel normalisation, pow): a scene pays only for the features it uses.
 #include <cstdint>
 
-#include "q3d/pixel.hpp"
-#include "q3d/target.hpp"
+#include "fw_scene.hpp"
+#include "q3d/shade/draw.hpp"
 
 namespace {
-q3d::rgb565 band[240 * 8];
-}
+constexpr int width = 240, height = 240, band_lines = 8;
+fw::sphere_storage sphere;
+fw::scene sc;
+q3d::rgb565 color_band[width * band_lines];
+std::uint16_t depth_band[width * band_lines];
+} // namespace
 
 int main() {
-    q3d::framebuffer<q3d::rgb565> fb(band, 240, 8);
-    fb.fill_span(0, 0, 240, q3d::rgb565::from_rgb8(1, 2, 3));
-    return band[5].v == 0 ? 1 : 0;
+    q3d::mesh m{};
+    if (fw::build_sphere(sphere, m) != q3d::status::ok) return 2;
+    if (fw::make_scene(sc, m, width, height, 0, 0, false) != q3d::status::ok) return 3;
+    std::uint32_t sum = 0;
+    const q3d::status s = fw::render_in_bands(
+        sc, color_band, depth_band, band_lines,
+        [](const q3d::draw_config& cfg, q3d::framebuffer<q3d::rgb565>& band, q3d::depth_buffer* z) {
+            return q3d::shade::draw_gouraud<0>(sc.mesh, sc.st, cfg, sc.lt, q3d::shade::no_specular{}, band, z);
+        },
+        [&sum](const q3d::framebuffer<q3d::rgb565>& band) {
+            for (int i = 0; i < band.width() * band.height(); ++i) sum += band.data()[i].v;
+            return q3d::status::ok;
+        });
+    return s == q3d::status::ok && sum != 0 ? 0 : 1;
 }

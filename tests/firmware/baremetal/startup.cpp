@@ -31,6 +31,13 @@ std::uint32_t semihost(std::uint32_t op, const void* arg) {
 extern "C" void q3d_fw_write(const char* s) { semihost(0x04, s); }  // SYS_WRITE0
 
 extern "C" void q3d_reset_handler() {
+#if defined(__ARM_FP)
+    // Hard-float ABI builds may keep integers in FPU registers (GCC spills and moves through them), so
+    // the FPU must be on before any C++ runs: full access for CP10 and CP11 in CPACR.
+    volatile std::uint32_t* const cpacr = reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u);
+    *cpacr = *cpacr | (0xFu << 20);
+    __asm__ volatile("dsb\n\tisb" ::: "memory");
+#endif
     const std::uint32_t* src = &__data_load;
     for (std::uint32_t* d = &__data_start; d < &__data_end;) *d++ = *src++;
     for (std::uint32_t* d = &__bss_start; d < &__bss_end;) *d++ = 0;
