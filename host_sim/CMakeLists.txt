@@ -14,14 +14,37 @@ file(GLOB_RECURSE Q3D_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(FILTER Q3D_HOST_SOURCES EXCLUDE REGEX "/cli/")
 file(GLOB Q3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 
-add_library(q3d_host STATIC ${Q3D_HOST_SOURCES})
+# Assets are embedded at build time (assets/embed.cmake) so an installed q3d-sim is self-contained.
+set(Q3D_ASSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/assets)
+set(Q3D_ASSET_SOURCES)
+foreach(asset bunny.obj)
+  string(MAKE_C_IDENTIFIER "${asset}" symbol)
+  set(out ${Q3D_ASSET_DIR}/${symbol}.cpp)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/assets/${asset} -DOUT=${out} -DSYMBOL=${symbol}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/${asset} ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed.cmake
+    COMMENT "Embedding asset ${asset}")
+  list(APPEND Q3D_ASSET_SOURCES ${out})
+endforeach()
+
+add_library(q3d_host STATIC ${Q3D_HOST_SOURCES} ${Q3D_ASSET_SOURCES})
 target_include_directories(q3d_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3d_host PUBLIC q3d::q3d PkgConfig::STB)
 if(TARGET q3d_ports)
   target_link_libraries(q3d_host PUBLIC q3d_ports)
 endif()
 target_compile_definitions(q3d_host PUBLIC Q3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(Q3D_BUILD_FUZZERS)
+  # The loaders are what the fuzzers explore: give libFuzzer their coverage and sanitize them too.
+  target_compile_options(q3d_host PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+endif()
 
 add_executable(q3d-sim ${Q3D_CLI_SOURCES})
 target_link_libraries(q3d-sim PRIVATE q3d_host)
+# The host code keeps lib/'s warning set too (as warnings: -Werror stays a lib/ rule).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(q3d_host PRIVATE -Wall -Wextra -Wconversion -Wshadow)
+  target_compile_options(q3d-sim PRIVATE -Wall -Wextra -Wconversion -Wshadow)
+endif()
 install(TARGETS q3d-sim RUNTIME DESTINATION bin)

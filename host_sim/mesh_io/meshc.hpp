@@ -1,0 +1,27 @@
+// host_sim/mesh_io/meshc.hpp - write a host_mesh as a C++ header of const arrays in q3d::mesh form.
+//
+// The header holds, at namespace scope and prefixed by NAME:
+//   inline constexpr std::int16_t  NAME_positions[3 * V];   q2_14
+//   inline constexpr std::int16_t  NAME_normals[3 * V];     q2_14 unit vectors
+//   inline constexpr std::uint8_t  NAME_colors[3 * V];      only when the mesh has colours
+//   inline constexpr std::uint16_t NAME_indices[3 * T];
+//   inline constexpr q3d::mesh     NAME = {...};
+// `inline constexpr` arrays are read-only data (flash on a microcontroller) and one copy however many
+// translation units include the header. The arrays' bytes are the "flash size" reported.
+#pragma once
+#include <cstddef>
+#include <string>
+
+#include "scenes/host_mesh.hpp"
+
+namespace q3d::sim {
+
+// Whether `name` is a valid C++ identifier that is not a keyword we know of (meshc's --name).
+bool is_valid_mesh_name(const std::string& name);
+
+// The header text. `source` names where the mesh came from (a comment). `flash_bytes` gets the size of
+// the arrays.
+std::string mesh_header(const host_mesh& mesh, const std::string& name, const std::string& source,
+                        std::size_t& flash_bytes);
+
+} // namespace q3d::sim

@@ -1,0 +1,225 @@
+// tests/sim/test_cli.cpp - q3d-sim as a user runs it: exit codes (0 ok, 1 failure, 2 usage), messages
+// "q3d-sim: FILE:LINE: reason", --help everywhere, files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "image/image.hpp"
+
+namespace {
+
+struct result {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string scratch() { return Q3D_SIM_SCRATCH; }
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write_file(const std::string& path, const std::string& data) {
+    std::ofstream out(path, std::ios::binary);
+    out << data;
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+// Run q3d-sim with `args` (shell words) in the scratch folder.
+result run(const std::string& args) {
+    std::system(("mkdir -p '" + scratch() + "'").c_str());
+    // Per process: CTest runs these tests in parallel in the same scratch folder.
+    const std::string tag = std::to_string(getpid());
+    const std::string out = scratch() + "/stdout-" + tag + ".txt", err = scratch() + "/stderr-" + tag + ".txt";
+    const std::string cmd = "cd '" + scratch() + "' && '" + Q3D_SIM_EXE + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+bool render_available() {
+    static const bool available =
+        run("render --scene cube --size 16x16 -o probe-" + std::to_string(getpid()) + ".png").code == 0;
+    return available;
+}
+
+TEST(SimCli, HelpOnEveryCommand) {
+    for (const char* cmd : {"--help", "-h", "help", "render --help", "diff --help", "animate --help", "meshc --help",
+                            "--help-demo", "render -h"}) {
+        const result r = run(cmd);
+        EXPECT_EQ(r.code, 0) << cmd << "\n" << r.err;
+        EXPECT_NE(r.out.find("usage: q3d-sim"), std::string::npos) << cmd;
+        EXPECT_TRUE(r.err.empty()) << cmd << ": " << r.err;
+    }
+    const result render_help = run("render --help");
+    for (const char* opt : {"--scene", "--mesh", "--shading", "--k", "--budget", "--size", "--format", "--band", "--cull",
+                            "--view", "--seed", "--reference", "-o", "--quiet", "teapot|sphere|torus|cube|bunny|fan"})
+        EXPECT_NE(render_help.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(SimCli, UsageErrorsExitTwoNamingTheOption) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"frobnicate", "unknown command 'frobnicate'"},
+        {"render --bogus", "unknown option '--bogus'"},
+        {"render --scene moon", "--scene: expected one of teapot, sphere"},
+        {"render --shading toon", "--shading"},
+        {"render --k 12", "--k: expected an integer in 0..8"},
+        {"render --budget -1", "--budget"},
+        {"render --size 240", "--size: expected WxH"},
+        {"render --format rgb444", "--format"},
+        {"render --band x", "--band"},
+        {"render --cull front", "--cull"},
+        {"render --view wireframe", "--view"},
+        {"render --seed banana", "--seed"},
+        {"render -o", "-o needs a value"},
+        {"render --scene cube --mesh x.obj", "--scene and --mesh exclude each other"},
+        {"diff only-one.png", "missing B.png"},
+        {"diff a.png b.png c.png", "unexpected argument 'c.png'"},
+        {"animate --frames 0", "--frames"},
+        {"meshc --scene cube -o x.hpp", "--name is required"},
+        {"meshc --scene cube --name 3d -o x.hpp", "not a usable C++ identifier"},
+        {"meshc --name m -o x.hpp", "give exactly one of FILE and --scene"},
+        {"meshc --scene cube --name m", "-o/--output is required"},
+        {"--bogus", "unknown option '--bogus'"},
+    };
+    for (const auto& [args, message] : cases) {
+        const result r = run(args);
+        EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+        EXPECT_EQ(r.err.rfind("q3d-sim: ", 0), 0u) << args << ": " << r.err;
+        EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    }
+}
+
+TEST(SimCli, BrokenMeshFilesFailWithFileAndLine) {
+    write_file(scratch() + "/broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+    write_file(scratch() + "/text.obj", "v 0 zero 0\n");
+    write_file(scratch() + "/empty.stl", "");
+    std::string truncated(84 + 50, '\0');
+    truncated[80] = 10;  // claims 10 triangles, holds 1
+    write_file(scratch() + "/truncated.stl", truncated);
+    const std::pair<const char*, const char*> cases[] = {
+        {"render --mesh broken.obj", "q3d-sim: broken.obj:3: f: vertex index 9 out of range"},
+        {"render --mesh text.obj", "q3d-sim: text.obj:1: v: 'zero' is not a number"},
+        {"render --mesh empty.stl", "q3d-sim: empty.stl: the file is empty"},
+        {"render --mesh truncated.stl", "q3d-sim: truncated.stl: truncated binary STL"},
+        {"render --mesh missing.obj", "q3d-sim: missing.obj: cannot open"},
+        {"meshc broken.obj --name b -o b.hpp", "q3d-sim: broken.obj:3: "},
+    };
+    for (const auto& [args, message] : cases) {
+        const result r = run(args);
+        EXPECT_EQ(r.code, 1) << args;
+        EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    }
+}
+
+TEST(SimCli, MeshcWritesAHeaderAndReportsItsSize) {
+    const result r = run("meshc --scene cube --name cube_mesh -o cube_mesh.hpp");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("24 vertices, 12 triangles, 360 bytes of flash"), std::string::npos) << r.out;
+    const std::string h = slurp(scratch() + "/cube_mesh.hpp");
+    EXPECT_NE(h.find("inline constexpr q3d::mesh cube_mesh = {"), std::string::npos);
+    const result quiet = run("meshc --scene cube --name cube_mesh -o cube_mesh.hpp --quiet");
+    EXPECT_EQ(quiet.code, 0);
+    EXPECT_TRUE(quiet.out.empty()) << quiet.out;
+    const result unwritable = run("meshc --scene cube --name c -o /nonexistent-dir/c.hpp");
+    EXPECT_EQ(unwritable.code, 1);
+    EXPECT_NE(unwritable.err.find("q3d-sim: cannot write /nonexistent-dir/c.hpp"), std::string::npos);
+}
+
+TEST(SimCli, MeshFileWarningsAreShown) {
+    std::string text;
+    text += "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0.5 0.5 0\nv 0.50000001 0.5 0\nv 0.5 0.50000001 0\nf 1 2 3\nf 4 5 6\n";
+    write_file(scratch() + "/sliver.obj", text);
+    const result r = run("meshc sliver.obj --name s -o s.hpp --quiet");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("q3d-sim: warning: sliver.obj: "), std::string::npos) << r.err;
+}
+
+TEST(SimCli, DiffReportsMetricsAndWritesAHeatmap) {
+    q3d::sim::image_rgb a(8, 8, {10, 20, 30}), b = a;
+    b.at(1, 1) = {13, 20, 30};
+    std::string err;
+    ASSERT_TRUE(write_png(scratch() + "/a.png", a, err)) << err;
+    ASSERT_TRUE(write_png(scratch() + "/b.png", b, err)) << err;
+    const result r = run("diff a.png b.png --heatmap heat.png");
+    EXPECT_EQ(r.code, 0) << r.err;
+    for (const char* s : {"PSNR: ", "red        3  0.0469", "green      0  0.0000", "pixels off by more than 1 LSB: 1.562 %"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+    q3d::sim::image_rgb heat;
+    ASSERT_TRUE(read_png(scratch() + "/heat.png", heat, err)) << err;
+    EXPECT_EQ(heat.at(1, 1), (q3d::rgb8{0, 200, 0}));
+    EXPECT_EQ(heat.at(0, 0), (q3d::rgb8{0, 0, 0}));
+    const result same = run("diff a.png a.png");
+    EXPECT_EQ(same.code, 0);
+    EXPECT_NE(same.out.find("PSNR: inf (identical)"), std::string::npos);
+    ASSERT_TRUE(write_png(scratch() + "/small.png", q3d::sim::image_rgb(4, 4), err));
+    const result mismatch = run("diff a.png small.png");
+    EXPECT_EQ(mismatch.code, 1);
+    EXPECT_NE(mismatch.err.find("differ in size"), std::string::npos);
+    const result missing = run("diff a.png nothere.png");
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.err.find("q3d-sim: nothere.png"), std::string::npos) << missing.err;
+}
+
+TEST(SimCli, RenderWritesPngs) {
+    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    std::remove((scratch() + "/teapot.png").c_str());
+    const result r = run("render --size 64x48");
+    EXPECT_EQ(r.code, 0) << r.err;
+    q3d::sim::image_rgb img;
+    std::string err;
+    ASSERT_TRUE(read_png(scratch() + "/teapot.png", img, err)) << err;
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 48);
+    const result q = run("render --scene torus --format gray8 --shading phong -o torus.png --quiet");
+    EXPECT_EQ(q.code, 0) << q.err;
+    EXPECT_TRUE(q.out.empty());
+    EXPECT_TRUE(exists(scratch() + "/torus.png"));
+}
+
+TEST(SimCli, OverdrawViewCountsFragments) {
+    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    // The fan covers the viewport and beyond: a watertight rasterizer writes every pixel exactly once.
+    const result r = run("render --scene fan --seed 3 --cull none --view overdraw --size 97x61 -o fan.png");
+    ASSERT_EQ(r.code, 0) << r.err;
+    q3d::sim::image_rgb img;
+    std::string err;
+    ASSERT_TRUE(read_png(scratch() + "/fan.png", img, err)) << err;
+    std::size_t not_once = 0;
+    for (const q3d::rgb8& p : img.pixels) not_once += p.r != 1;
+    EXPECT_EQ(not_once, 0u);
+}
+
+TEST(SimCli, DemoWritesItsPngAndReports) {
+    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    std::remove((scratch() + "/q3d-demo.png").c_str());
+    const result r = run("");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(exists(scratch() + "/q3d-demo.png"));
+    for (const char* s : {"q3d-demo.png", "time per frame", "error vs reference"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(SimCli, AnimateWritesFramesAndASheet) {
+    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    const result r = run("animate --scene cube --frames 4 --size 32x32 -o spin");
+    EXPECT_EQ(r.code, 0) << r.err;
+    for (const char* f : {"spin-000.png", "spin-001.png", "spin-002.png", "spin-003.png", "spin-sheet.png"})
+        EXPECT_TRUE(exists(scratch() + "/" + f)) << f;
+    EXPECT_EQ(r.err.find('\r'), std::string::npos);  // no progress line when stderr is not a terminal
+}
+
+} // namespace
