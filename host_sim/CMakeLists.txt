@@ -38,6 +38,8 @@ target_compile_definitions(q3d_host PUBLIC Q3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}
 if(Q3D_BUILD_FUZZERS)
   # The loaders are what the fuzzers explore: give libFuzzer their coverage and sanitize them too.
   target_compile_options(q3d_host PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  # Whatever links the instrumented library (q3d-sim too) needs the sanitizer runtimes.
+  target_link_options(q3d_host INTERFACE -fsanitize=address,undefined)
 endif()
 
 add_executable(q3d-sim ${Q3D_CLI_SOURCES})
