@@ -3,10 +3,8 @@ set(Q3D_GEOMETRY_TESTS
   test_wide test_camera test_projection test_transform test_clip test_viewport test_normals test_pipeline
   test_watertight test_conventions)
 foreach(t ${Q3D_GEOMETRY_TESTS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    string(REPLACE "test_" "q3d_geometry_" exe ${t})
-    q3d_test(${exe} ${t}.cpp)
-    # The lib/ headers these tests instantiate are held to lib/'s warning set here too.
-    q3d_warnings(${exe})
-  endif()
+  string(REPLACE "test_" "q3d_geometry_" exe ${t})
+  q3d_test(${exe} ${t}.cpp)
+  # The lib/ headers these tests instantiate are held to lib/'s warning set here too.
+  q3d_warnings(${exe})
 endforeach()
