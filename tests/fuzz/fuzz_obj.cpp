@@ -1,39 +1,6 @@
 // tests/fuzz/fuzz_obj.cpp - libFuzzer entry for the OBJ loader (parse, triangulate, fit, normals).
-// Any input must give either an error message or a valid mesh: indices in range, at most 65536
-// vertices, positions and normals in q2_14's [-1, 1]. Never a crash, a hang or unbounded memory.
-#include <cstddef>
-#include <cstdint>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "mesh_io/load.hpp"
-
-namespace {
-
-void check_mesh(const q3d::sim::host_mesh& m) {
-    const std::size_t v = m.positions.size() / 3;
-    if (v == 0 || v > 65536 || m.positions.size() % 3 != 0 || m.indices.empty() || m.indices.size() % 3 != 0)
-        __builtin_trap();
-    if (m.normals.size() != m.positions.size()) __builtin_trap();
-    for (std::uint16_t i : m.indices)
-        if (i >= v) __builtin_trap();
-    for (std::int16_t c : m.positions)
-        if (c < -16384 || c > 16384) __builtin_trap();
-    for (std::int16_t c : m.normals)
-        if (c < -16384 || c > 16384) __builtin_trap();
-}
-
-} // namespace
+#include "fuzz_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const std::string_view text(reinterpret_cast<const char*>(data), size);
-    q3d::sim::host_mesh mesh;
-    std::vector<std::string> warnings;
-    std::string err;
-    if (q3d::sim::load_mesh_data(text, q3d::sim::mesh_format::obj, "fuzz.obj", mesh, warnings, err))
-        check_mesh(mesh);
-    else if (err.empty())
-        __builtin_trap();  // a failure must say why
-    return 0;
+    return fuzz::load_and_check(data, size, q3d::sim::mesh_format::obj, "fuzz.obj");
 }

@@ -22,45 +22,19 @@ namespace q3d {
 
 struct no_depth {};
 
-class depth_buffer {
+// The depth buffer: a row_view (target.hpp) of 16-bit depths.
+class depth_buffer : public row_view<std::uint16_t> {
 public:
-    constexpr depth_buffer() = default;
-    // stride in entries (>= width); `data` holds stride * height values, owned by the caller.
-    constexpr depth_buffer(std::uint16_t* data, int width, int height, int stride = 0, int y0 = 0)
-        : px_(data), w_(width), h_(height), stride_(stride > 0 ? stride : width), y0_(y0) {}
-
-    // bad_argument for a null buffer or sizes that are not positive or inconsistent.
-    [[nodiscard]] constexpr status validate() const {
-        return (px_ == nullptr || w_ <= 0 || h_ <= 0 || stride_ < w_) ? status::bad_argument : status::ok;
-    }
-
-    [[nodiscard]] constexpr rect bounds() const { return {0, y0_, w_, y0_ + h_}; }
-    [[nodiscard]] constexpr int width() const { return w_; }
-    [[nodiscard]] constexpr int height() const { return h_; }
-    [[nodiscard]] constexpr int stride() const { return stride_; }
-    constexpr void set_origin_y(int y0) { y0_ = y0; }
-    [[nodiscard]] constexpr int origin_y() const { return y0_; }
-
-    [[nodiscard]] constexpr std::uint16_t* row(int y) { return px_ + static_cast<long>(y - y0_) * stride_; }
-    [[nodiscard]] constexpr const std::uint16_t* row(int y) const {
-        return px_ + static_cast<long>(y - y0_) * stride_;
-    }
-    [[nodiscard]] constexpr std::uint16_t& at(int x, int y) { return row(y)[x]; }
-    [[nodiscard]] constexpr std::uint16_t at(int x, int y) const { return row(y)[x]; }
-    [[nodiscard]] constexpr std::uint16_t* data() { return px_; }
+    using row_view<std::uint16_t>::row_view;
 
     // Sets every entry of the view (all rows, `width` entries each) to `value`. No-op on an invalid view.
     constexpr void clear(std::uint16_t value = 0xFFFF) {
         if (validate() != status::ok) return;
-        for (int y = 0; y < h_; ++y) {
-            std::uint16_t* r = px_ + static_cast<long>(y) * stride_;
-            for (int x = 0; x < w_; ++x) r[x] = value;
+        for (int y = origin_y(); y < origin_y() + height(); ++y) {
+            std::uint16_t* r = row(y);
+            for (int x = 0; x < width(); ++x) r[x] = value;
         }
     }
-
-private:
-    std::uint16_t* px_ = nullptr;
-    int w_ = 0, h_ = 0, stride_ = 0, y0_ = 0;
 };
 
 } // namespace q3d

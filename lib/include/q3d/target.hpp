@@ -48,17 +48,16 @@ struct is_target<T, std::void_t<typename T::pixel_type,
 template <class T>
 inline constexpr bool is_target_v = is_target<T>::value;
 
-// A view over caller-owned pixels holding rows [y0, y0 + height) of a frame `width` pixels wide.
-// A full framebuffer has y0 = 0 and height = frame height; a band buffer moves y0 from band to band.
-template <class Format>
-class framebuffer {
+// A view over caller-owned entries holding rows [y0, y0 + height) of a frame `width` entries wide. A full
+// buffer has y0 = 0 and height = frame height; a band buffer moves y0 from band to band. It is the
+// geometry that framebuffer (colour) and depth_buffer (depth.hpp) share.
+template <class T>
+class row_view {
 public:
-    using pixel_type = Format;
-
-    constexpr framebuffer() = default;
-    // stride is in pixels (>= width). No allocation: `pixels` must hold stride * height entries.
-    constexpr framebuffer(Format* pixels, int width, int height, int stride = 0, int y0 = 0)
-        : px_(pixels), w_(width), h_(height), stride_(stride > 0 ? stride : width), y0_(y0) {}
+    constexpr row_view() = default;
+    // stride is in entries (>= width). No allocation: `data` must hold stride * height entries.
+    constexpr row_view(T* data, int width, int height, int stride = 0, int y0 = 0)
+        : px_(data), w_(width), h_(height), stride_(stride > 0 ? stride : width), y0_(y0) {}
 
     // status::bad_argument for a null buffer or sizes that are not positive or inconsistent.
     [[nodiscard]] constexpr status validate() const {
@@ -72,25 +71,33 @@ public:
     constexpr void set_origin_y(int y0) { y0_ = y0; }
     [[nodiscard]] constexpr int origin_y() const { return y0_; }
 
-    [[nodiscard]] constexpr Format* row(int y) { return px_ + static_cast<long>(y - y0_) * stride_; }
-    [[nodiscard]] constexpr const Format* row(int y) const { return px_ + static_cast<long>(y - y0_) * stride_; }
-    [[nodiscard]] constexpr Format& at(int x, int y) { return row(y)[x]; }
-    [[nodiscard]] constexpr Format at(int x, int y) const { return row(y)[x]; }
-    [[nodiscard]] constexpr Format* data() { return px_; }
-    [[nodiscard]] constexpr const Format* data() const { return px_; }
+    [[nodiscard]] constexpr T* row(int y) { return px_ + static_cast<long>(y - y0_) * stride_; }
+    [[nodiscard]] constexpr const T* row(int y) const { return px_ + static_cast<long>(y - y0_) * stride_; }
+    [[nodiscard]] constexpr T& at(int x, int y) { return row(y)[x]; }
+    [[nodiscard]] constexpr T at(int x, int y) const { return row(y)[x]; }
+    [[nodiscard]] constexpr T* data() { return px_; }
+    [[nodiscard]] constexpr const T* data() const { return px_; }
+
+private:
+    T* px_ = nullptr;
+    int w_ = 0, h_ = 0, stride_ = 0, y0_ = 0;
+};
+
+// The colour buffer: a row_view of pixels that satisfies the target contract.
+template <class Format>
+class framebuffer : public row_view<Format> {
+public:
+    using pixel_type = Format;
+    using row_view<Format>::row_view;
 
     constexpr void write_span(int x, int y, int n, const Format* src) {
-        Format* d = row(y) + x;
+        Format* d = this->row(y) + x;
         for (int i = 0; i < n; ++i) d[i] = src[i];
     }
     constexpr void fill_span(int x, int y, int n, Format c) {
-        Format* d = row(y) + x;
+        Format* d = this->row(y) + x;
         for (int i = 0; i < n; ++i) d[i] = c;
     }
-
-private:
-    Format* px_ = nullptr;
-    int w_ = 0, h_ = 0, stride_ = 0, y0_ = 0;
 };
 
 static_assert(is_target_v<framebuffer<rgb565>>);
