@@ -6,8 +6,13 @@
 // shininess 32, viewer at infinity) through the same draw_mode() that render() and tradeoff use.
 // For figures that do not depend on the machine's load, count instructions with callgrind:
 //   valgrind --tool=callgrind bench_shade --benchmark_filter='frame/teapot/gouraud' --benchmark_min_time=0.01s
+// or, per draw exactly (Q3D_BENCH_ITERATIONS=N fixes the frame benchmarks' iteration count; divide
+// the collected Ir by N):
+//   Q3D_BENCH_ITERATIONS=4 valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*draw_mode*' \
+//       bench_shade --benchmark_filter='frame/teapot/phong$'
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -134,12 +139,17 @@ BENCHMARK_TEMPLATE(span_combined, shade::partial_segment::reciprocal)->DenseRang
 BENCHMARK_TEMPLATE(span_combined, shade::partial_segment::extrapolate)->DenseRange(0, 6);
 
 const bool registered = [] {
+    const char* fixed = std::getenv("Q3D_BENCH_ITERATIONS");
+    const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
     for (const char* scene : {"sphere", "torus", "teapot", "bunny"})
-        for (const bench_mode& m : modes())
-            benchmark::RegisterBenchmark((std::string("frame/") + scene + "/" + m.name).c_str(),
-                                         [scene = std::string(scene), mp = m.params](benchmark::State& st) {
-                                             frame(st, scene, mp);
-                                         })->Unit(benchmark::kMillisecond);
+        for (const bench_mode& m : modes()) {
+            auto* b = benchmark::RegisterBenchmark((std::string("frame/") + scene + "/" + m.name).c_str(),
+                                                   [scene = std::string(scene), mp = m.params](benchmark::State& st) {
+                                                       frame(st, scene, mp);
+                                                   });
+            if (iterations > 0) b->Iterations(iterations);
+            b->Unit(benchmark::kMillisecond);
+        }
     return true;
 }();
 

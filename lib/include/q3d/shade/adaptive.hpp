@@ -36,28 +36,49 @@ namespace detail {
 } // namespace detail
 
 
-// Largest k in [0, k_max] with  4^k * w^2 * W2 / 8 + 2^k * w * W1 / 4 <= budget, i.e. the quadratic
+// Whether a segment of L pixels keeps  L^2 * w^2 * W2 / 8 + L * w * W1 / 4 <= budget: the quadratic
 // bound above plus a linear one for kinks (the max(0, N.L) clamp at a terminator inside the
 // triangle errs by at most L/4 * |slope change| = L/4 * kd * w). w_q16: turn rate, 2^-16 rad per
-// pixel; W2, W1 and budget_q8 in 8.8 LSB. A zero budget gives 0; a zero w gives k_max.
+// pixel (< 2^16); W2, W1 and budget_q8 in 8.8 LSB. Any L >= 1, not only powers of two (the bound
+// is the interpolation remainder of a segment of that length). 64-bit: per-triangle setup only.
+[[nodiscard]] constexpr bool segment_fits(std::uint64_t L, std::uint32_t w_q16, std::uint64_t w2_q8,
+                                          std::uint64_t w1_q8, std::uint32_t budget_q8) {
+    const std::uint64_t w2 = std::uint64_t(w_q16) * w_q16;  // 2^-32 rad^2, < 2^32
+    // Both sides in 2^-40 LSB: quadratic term L^2 * w2 * W2 / 8, linear L * w * W1 * 2^16 / 4.
+    const std::uint64_t budget = std::uint64_t(budget_q8) << 32;
+    const std::uint64_t quad = detail::sat_mul(detail::sat_mul(w2, w2_q8), L * L) / 8;
+    const std::uint64_t lin = detail::sat_mul(detail::sat_mul(std::uint64_t(w_q16) << 16, w1_q8), L) / 4;
+    return quad <= budget && lin <= budget && quad + lin <= budget;
+}
+
+// Largest k in [0, k_max] whose segments of 2^k pixels fit (segment_fits). A zero budget gives 0; a
+// zero w gives k_max.
 [[nodiscard]] constexpr int choose_k(std::uint32_t w_q16, std::uint64_t w2_q8, std::uint64_t w1_q8,
                                      std::uint32_t budget_q8, int k_max) {
     if (k_max <= 0 || budget_q8 == 0) return 0;
     if (w_q16 == 0 || (w2_q8 == 0 && w1_q8 == 0)) return k_max;
     if (w_q16 >= (1u << 16)) return 0;  // a radian per pixel or more
-    const std::uint64_t w2 = std::uint64_t(w_q16) * w_q16;  // 2^-32 rad^2, < 2^32
-    // Both sides in 2^-40 LSB: quadratic term 4^k * w2 * W2 / 8, linear 2^k * w * W1 * 2^16 / 4.
-    const std::uint64_t budget = std::uint64_t(budget_q8) << 32;
-    auto fits = [&](int k) {
-        const std::uint64_t L = std::uint64_t(1) << k;
-        const std::uint64_t w2W2 = detail::sat_mul(w2, w2_q8);
-        const std::uint64_t quad = detail::sat_mul(w2W2, L * L) / 8;
-        const std::uint64_t lin = detail::sat_mul(detail::sat_mul(std::uint64_t(w_q16) << 16, w1_q8), L) / 4;
-        return quad <= budget && lin <= budget && quad + lin <= budget;
-    };
     int k = 0;
-    while (k < k_max && fits(k + 1)) ++k;
+    while (k < k_max && segment_fits(std::uint64_t(1) << (k + 1), w_q16, w2_q8, w1_q8, budget_q8)) ++k;
     return k;
+}
+
+// The longest segment, in pixels (1 .. 2^k_max, any integer), that fits: 2^choose_k refined by a
+// binary search below the next power of two (k more segment_fits). The adaptive kernel draws a span
+// of n pixels as one segment when n - 1 <= this length, so short spans (most spans of a dense mesh)
+// get the longest interpolation the budget allows, not only the longest power of two.
+[[nodiscard]] constexpr std::uint32_t choose_length(std::uint32_t w_q16, std::uint64_t w2_q8, std::uint64_t w1_q8,
+                                                    std::uint32_t budget_q8, int k_max) {
+    const int k = choose_k(w_q16, w2_q8, w1_q8, budget_q8, k_max);
+    std::uint32_t lo = 1u << k;  // fits (or k == 0)
+    if (k >= k_max) return lo;
+    std::uint32_t hi = (2u << k) - 1u;  // 2^(k+1) does not fit; find the largest fitting L in [lo, hi]
+    while (lo < hi) {
+        const std::uint32_t mid = (lo + hi + 1u) / 2u;
+        if (segment_fits(mid, w_q16, w2_q8, w1_q8, budget_q8)) lo = mid;
+        else hi = mid - 1u;
+    }
+    return lo;
 }
 
 // sqrt(x) for bounds, from math's rsqrt32: x * (1/sqrt(x)) with a 64-bit product, relative error

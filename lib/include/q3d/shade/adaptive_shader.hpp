@@ -1,15 +1,25 @@
-// q3d/shade/adaptive_shader.hpp - the combined kernel with k chosen per triangle from an error budget.
+// q3d/shade/adaptive_shader.hpp - the combined kernel with the segment length chosen per triangle
+// from an error budget, and exact per-pixel lighting wherever segments would not pay.
 //
 // adaptive_triangle (the triangle hook) bounds, per light, the range of N.L and N.H over the cone of
 // the triangle's vertex normals (widened by how far L, V and H turn over the triangle for point
 // lights and a local viewer: radius / distance), and from them the error weights of adaptive.hpp:
 // diffuse curvature, the specular curvature at the largest N.H the triangle can reach (so triangles
 // far from a highlight get long segments), the terminator's kink and the specular gate's jump. It
-// also keeps a lower bound of the distance to the nearest point light or local eye. adaptive_shader,
-// at the first span of each triangle (or when the steps change, as for the fan triangles of a
-// clipped polygon), turns the span's per-pixel steps into a turn rate and picks
-// k = choose_k(rate, w2, w1, budget, k_max), or 0 when the gate's jump exceeds the budget. Per triangle: 64-bit and a few divisions; per span: a compare
-// of the steps; per pixel: combined_shader's work.
+// also keeps a lower bound of the distance to the nearest point light or local eye.
+// adaptive_shader, per span of n pixels:
+//   - n <= 2: the exact per-pixel loop (combined_shader at k = 0 runs phong_shader's loop, no
+//     segment set-up; a segment would evaluate both pixels anyway);
+//   - else, at the first such span of a triangle (or when the steps change, as for the fan
+//     triangles of a clipped polygon), the triangle's weights (computed lazily here, so triangles
+//     drawn with short spans only never pay for them), the span's per-pixel steps turned into a turn
+//     rate, and L_max = choose_length(rate, w2, w1, budget, k_max) (1 when the gate's jump exceeds the
+//     budget), the longest segment the budget allows, any integer;
+//   - L_max < 2: the same exact loop (at phong's per-pixel cost: no segment overhead);
+//   - n - 1 <= L_max: one segment (exact ends, interpolated inside: 2 evaluations for the span);
+//   - else combined_shader with k = floor(log2 L_max) (every segment, the partial one too, <= L_max).
+// Per triangle: 64-bit and a few divisions; per span: a length compare and the steps' compare; per
+// pixel: phong_shader's or combined_shader's work.
 // The budget is LSB of an 8-bit channel with 8 fraction bits (256 = 1 LSB), the user's dial.
 #pragma once
 #include <cstdint>
@@ -134,25 +144,118 @@ public:
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
                     adaptive_state& st, std::uint32_t budget_q8, int k_max = 6)
         : kernel_(t, d, lt, spec, 0), lt_(&lt), state_(&st), budget_(budget_q8),
-          k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {}
+          k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
+        // The specular curvature weight of add_light_weights at t = i / 64 (1.15; it grows with t, so
+        // entry floor(64 t) bounds it from below at t). Per draw: 65 pairs of pow_unit_int.
+        const std::uint32_t n = static_cast<std::uint32_t>(lt.shininess);
+        for (std::uint32_t i = 0; i <= 64; ++i) {
+            const std::uint64_t t15 = i * 512u;
+            const std::uint64_t p2 = n >= 2 ? pow_unit_int(std::uint32_t(t15), n - 2) : 0;
+            const std::uint64_t p1 = pow_unit_int(std::uint32_t(t15), n - 1);
+            const std::uint64_t c15 = std::uint64_t(n) * (n - 1) * p2 + 2u * n * p1;
+            spec_curvature_lo_[i] = static_cast<std::uint32_t>(c15 < 4u * n * 32768u ? c15 : 4u * n * 32768u);
+        }
+    }
 
     template <int NV>
     void operator()(const span<NV>& s) {
+        const int n = s.x1 - s.x0;
+        if (n <= 2) {  // both pixels would be segment ends: the exact path, without segment set-up
+            kernel_.set_k(0);
+            kernel_(s);
+            return;
+        }
+        if (state_->dirty && cannot_pay(s)) {  // a new triangle whose bound is sure to give L_max < 2
+            for (int i = 0; i < NV && i < 8; ++i) last_dv_[i] = s.dv[i];
+            set_length(1);
+            state_->dirty = false;
+        }
         if (state_->dirty) triangle_weights<Features>(*lt_, *state_);
         bool same = !state_->dirty;
         for (int i = 0; i < NV && same; ++i) same = s.dv[i] == last_dv_[i];
         if (!same) {
             for (int i = 0; i < NV && i < 8; ++i) last_dv_[i] = s.dv[i];
-            kernel_.set_k(pick_k(s));
+            set_length(pick_length(s));
             state_->dirty = false;
         }
+        // L_max < 2: k = 0, combined_shader's exact (phong) loop; else one segment or 2^k ones.
+        kernel_.set_k(length_ < 2 ? 0 : (static_cast<std::uint32_t>(n - 1) <= length_ ? max_segment_k : k_));
         kernel_(s);
     }
-    [[nodiscard]] int k() const { return kernel_.k(); }
+    // The k of the triangle's power-of-two segments (floor(log2 L_max)); 0: exact lighting.
+    [[nodiscard]] int k() const { return k_; }
+    // The longest segment the budget allows on the current triangle, pixels (1: exact lighting).
+    [[nodiscard]] std::uint32_t segment_length() const { return length_; }
 
 private:
+    void set_length(std::uint32_t len) {
+        length_ = len;
+        k_ = 0;
+        while (k_ < max_segment_k && (2u << k_) <= len) ++k_;
+    }
+    // A cheap lower bound of what triangle_weights and pick_length would compute (~30 operations a
+    // light): the turn rate is at least |dN/dx| (|N| <= 1 over the triangle); w2 at least 13/8 * kd
+    // of every light lit at some vertex (N.L has the sign of a linear function for directional
+    // lights, and the cone bound's range holds the vertex values for point lights), plus the
+    // specular weight at the largest vertex N.H (per-draw table, entry floor(64 t): the weight grows
+    // with t); w1 at least kd of every light whose N.L changes sign between vertices (a terminator).
+    // When even that fails a 2-pixel segment, the full bound (~2-3k operations) would too: the
+    // triangle goes the exact way without computing it. The exact path is always within budget, so
+    // this shortcut can only cost speed, never accuracy.
     template <int NV>
-    int pick_k(const span<NV>& s) const {
+    bool cannot_pay(const span<NV>& s) const {
+        constexpr bool spec_lo = (Features & feature_specular) != 0 && (Features & feature_local_viewer) == 0;
+        std::uint64_t w2lo = 0, w1lo = 0;  // 8.8 LSB
+        for (int i = 0; i < lt_->dir_count; ++i) {
+            const light_term& t = lt_->dir[i];
+            std::int32_t lo = INT32_MAX, hi = INT32_MIN, h = INT32_MIN;  // vertex N.L range, max N.H (2.28)
+            for (int j = 0; j < 3; ++j) {
+                const std::int32_t* n = state_->n[j];
+                const std::int32_t d = t.l.x.raw() * n[0] + t.l.y.raw() * n[1] + t.l.z.raw() * n[2];
+                lo = d < lo ? d : lo;
+                hi = d > hi ? d : hi;
+                if constexpr (spec_lo) {
+                    const std::int32_t e = t.h.x.raw() * n[0] + t.h.y.raw() * n[1] + t.h.z.raw() * n[2];
+                    h = e > h ? e : h;
+                }
+            }
+            if (hi <= 0) continue;  // unlit at every vertex: unlit everywhere
+            w2lo += (std::uint64_t(detail::channel_max(t.kd)) * 13 + 7) / 8;
+            if (lo < 0) w1lo += detail::channel_max(t.kd);  // the terminator crosses: a kink
+            if constexpr (spec_lo) {
+                const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
+                if (h > 0) w2lo += (std::uint64_t(detail::channel_max(t.ks)) * spec_curvature_lo_[bin]) >> 15;
+            }
+        }
+        if constexpr ((Features & feature_point_lights) != 0) {
+            // The sign of N.L at each vertex, exact: n_j . (P_light - p_j), positions in varying units.
+            for (int i = 0; i < lt_->point_count; ++i) {
+                const light_term& t = lt_->point[i];
+                bool lit = false, dark = false;
+                for (int j = 0; j < 3; ++j) {
+                    const std::int32_t* n = state_->n[j];
+                    const std::int32_t* q = state_->p[j];
+                    const std::int64_t d = std::int64_t(n[0]) * ((t.p[0] >> 8) - q[0]) +
+                                           std::int64_t(n[1]) * ((t.p[1] >> 8) - q[1]) +
+                                           std::int64_t(n[2]) * ((t.p[2] >> 8) - q[2]);
+                    lit = lit || d > 0;
+                    dark = dark || d < 0;
+                }
+                if (!lit) continue;
+                w2lo += (std::uint64_t(detail::channel_max(t.kd)) * 13 + 7) / 8;
+                if (dark) w1lo += detail::channel_max(t.kd);
+            }
+        }
+        // w >= |D| (2^-30 units per component, |N| <= 1): back to the 2^-16 rad units of segment_fits.
+        const std::uint64_t d2 = std::uint64_t(std::int64_t(s.dv[0]) * s.dv[0]) +
+                                 std::uint64_t(std::int64_t(s.dv[1]) * s.dv[1]) +
+                                 std::uint64_t(std::int64_t(s.dv[2]) * s.dv[2]);
+        const std::uint64_t w = approx_sqrt64(d2) >> 14;
+        if (w >= (1u << 16)) return true;
+        return !segment_fits(2, static_cast<std::uint32_t>(w), w2lo, w1lo, budget_);
+    }
+    template <int NV>
+    std::uint32_t pick_length(const span<NV>& s) const {
         const std::int32_t dn[3] = {s.dv[0], s.dv[1], s.dv[2]};
         std::uint64_t w = normal_turn_rate(dn, state_->n[0], state_->n[1], state_->n[2]);
         if constexpr (needs_position(Features)) {
@@ -162,15 +265,19 @@ private:
             }
         }
         const light_weights& lw = state_->w;
-        if (lw.jump > budget_) return 0;
-        return choose_k(w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w), lw.w2, lw.w1, budget_, k_max_);
+        if (lw.jump > budget_) return 1;
+        return choose_length(w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w), lw.w2, lw.w1, budget_,
+                             k_max_);
     }
     kernel kernel_;
     const lighting<MaxLights>* lt_;
     adaptive_state* state_;
     std::uint32_t budget_;
     int k_max_;
+    std::uint32_t length_ = 1;
+    int k_ = 0;
     std::int32_t last_dv_[8]{};
+    std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
 };
 
 } // namespace q3d::shade

@@ -15,7 +15,10 @@
 //   partial_segment::extrapolate  the end value is evaluated at offset (m + 1) * S past the span's
 //       end, with the normal extrapolated along the span, and the step stays a shift.
 // Measured (docs/shading.md): reciprocal is as fast and more accurate near silhouettes.
-// k = 0 is exactly phong_shader (every pixel is an end point): tests/shade checks bit equality.
+// k = 0 is exactly phong_shader (every pixel is an end point): tests/shade checks bit equality. At
+// k = 0 and on spans of 1-2 pixels the kernel runs phong's per-pixel loop itself (no segment set-up:
+// what adaptive_shader relies on for its exact path), and a last segment of one pixel needs no
+// reciprocal (measured: docs/shading.md).
 // Per pixel: 3 adds, 3 rounding shifts, a pack, the depth test; per segment one exact evaluation.
 #pragma once
 #include <cstdint>
@@ -76,6 +79,13 @@ public:
         const int k = k_, seg = 1 << k_, n = s.x1 - s.x0;
         std::uint32_t v[NV], dv[NV], dseg[NV];
         load_varyings(s, v, dv);
+        if (k == 0 || n <= 2) {  // every pixel is a segment end: phong_shader's loop, no segment set-up
+            for (int x = s.x0; x < s.x1; ++x) {
+                if (z.pass(x)) out.put(x, pack<pixel_type>(eval<NV>(v)));
+                for (int c = 0; c < NV; ++c) v[c] += dv[c];
+            }
+            return;
+        }
         for (int i = 0; i < NV; ++i) dseg[i] = dv[i] << k;  // modular: dv * 2^k
         rgb_intensity a = eval<NV>(v);
         int i = 0;
@@ -93,6 +103,11 @@ public:
             std::uint32_t ve[NV];
             for (int c = 0; c < NV; ++c) ve[c] = v[c] + dv[c] * static_cast<std::uint32_t>(r);
             const rgb_intensity b = eval<NV>(ve);
+            if (r == 1) {  // two end points, nothing in between: no reciprocal (same pixels as below)
+                detail::write_ramp(out, z, s.x0 + i, 1, a, 0, 0, 0);
+                detail::write_ramp(out, z, s.x0 + n - 1, 1, b, 0, 0, 0);
+                return;
+            }
             const scaled_u16 inv = recip32(static_cast<std::uint32_t>(r));
             detail::write_ramp(out, z, s.x0 + i, r, a, detail::step_recip(a.r, b.r, inv),
                                detail::step_recip(a.g, b.g, inv), detail::step_recip(a.b, b.b, inv));

@@ -27,6 +27,16 @@
 #include "q3d/shade/setup.hpp"
 #include "q3d/shade/specular.hpp"
 
+// The per-pixel evaluation is forced inline into every kernel loop: with several call sites (the
+// phong loop, segment ends, the partial segment) GCC otherwise keeps it out of line, which costs
+// ~10 % more instructions per evaluated pixel (callgrind, docs/shading.md) and makes the cost of a
+// kernel depend on how many other kernels the program instantiates.
+#if defined(__GNUC__)
+#define Q3D_SHADE_HOT [[gnu::always_inline]] inline
+#else
+#define Q3D_SHADE_HOT inline
+#endif
+
 namespace q3d::shade {
 
 namespace detail {
@@ -39,7 +49,7 @@ namespace detail {
 // The unit vector of an int32 vector of any magnitude: shifted so that its largest component fits
 // normalize_n's 15-bit input (keeping as many bits as that allows), then normalised. The zero vector
 // gives normal_default (+z). 32-bit, one CLZ.
-[[nodiscard]] inline vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
+[[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
     const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
     const int s = 32 - clz32(m) - 15;  // bit length above 15
     return normalize_n(shr_round32(x, s), shr_round32(y, s), shr_round32(z, s));
@@ -77,7 +87,7 @@ constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3
 // Spec: specular_table, or no_specular when Features lacks feature_specular (then no pow code and no
 // table type appear in the program: what lets a Gouraud-only firmware link no Phong code).
 template <unsigned Features, int MaxLights, class Spec>
-[[nodiscard]] inline rgb_intensity light_at(const lighting<MaxLights>& lt, const Spec& spec, vec3_n n,
+[[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_at(const lighting<MaxLights>& lt, const Spec& spec, vec3_n n,
                                             const std::int32_t* p) {
     static_assert((Features & feature_specular) == 0 || std::is_same_v<Spec, specular_table>,
                   "specular kernels need the t^n table");

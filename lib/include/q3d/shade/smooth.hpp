@@ -17,7 +17,7 @@ namespace q3d::shade {
 
 // The lighting at the point whose varyings are vv[0..NV) (span units: value << 16, modular).
 template <unsigned Features, int MaxLights, int NV>
-[[nodiscard]] inline rgb_intensity light_varyings(const lighting<MaxLights>& lt, const specular_table& spec,
+[[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_varyings(const lighting<MaxLights>& lt, const specular_table& spec,
                                                   const std::uint32_t* vv) {
     const vec3_n n = detail::unit_of(static_cast<std::int32_t>(vv[0]), static_cast<std::int32_t>(vv[1]),
                                      static_cast<std::int32_t>(vv[2]));
