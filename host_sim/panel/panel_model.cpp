@@ -40,49 +40,49 @@ std::vector<command_arity> ili9488_vendor() {
     return v;
 }
 
-panel_model st7789(const char* variant, int col, int row, int w, int h) {
+// The fields every model sets: which controller, its memory, and where the glass sits in it.
+panel_model glass_in_memory(std::string controller, std::string variant, int mem_cols, int mem_rows, int col,
+                            int row, int w, int h, std::vector<command_arity> vendor) {
     panel_model m;
-    m.controller = "st7789";
-    m.variant = variant;
-    m.mem_cols = 240;
-    m.mem_rows = 320;
+    m.controller = std::move(controller);
+    m.variant = std::move(variant);
+    m.mem_cols = mem_cols;
+    m.mem_rows = mem_rows;
     m.glass_col = col;
     m.glass_row = row;
     m.glass_w = w;
     m.glass_h = h;
+    m.vendor = std::move(vendor);
+    return m;
+}
+
+panel_model st7789(const char* variant, int col, int row, int w, int h) {
+    panel_model m = glass_in_memory("st7789", variant, 240, 320, col, row, w, h, st7789_vendor());
     m.glass_inverted = true;
-    m.vendor = st7789_vendor();
     return m;
 }
 
 panel_model st7735(const char* variant, int col, int row, int w, int h) {
-    panel_model m;
-    m.controller = "st7735";
-    m.variant = variant;
-    m.mem_cols = 132;
-    m.mem_rows = 162;
-    m.glass_col = col;
-    m.glass_row = row;
-    m.glass_w = w;
-    m.glass_h = h;
+    panel_model m = glass_in_memory("st7735", variant, 132, 162, col, row, w, h, st7735_vendor());
     m.mount_mx = m.mount_my = true;
     m.glass_bgr = true;
-    m.vendor = st7735_vendor();
     return m;
 }
 
 panel_model ilitek(const char* name, int w, int h, bool spi16, std::vector<command_arity> vendor) {
-    panel_model m;
-    m.controller = name;
-    m.variant = std::to_string(w) + "x" + std::to_string(h);
-    m.mem_cols = w;
-    m.mem_rows = h;
-    m.glass_w = w;
-    m.glass_h = h;
+    panel_model m = glass_in_memory(name, std::to_string(w) + "x" + std::to_string(h), w, h, 0, 0, w, h,
+                                    std::move(vendor));
     m.mount_mx = true;
     m.glass_bgr = true;
     m.spi_16bpp = spi16;
-    m.vendor = std::move(vendor);
+    return m;
+}
+
+panel_model gc9a01() {
+    panel_model m = glass_in_memory("gc9a01", "240x240", 240, 240, 0, 0, 240, 240, gc9a01_vendor());
+    m.glass_bgr = true;
+    m.glass_inverted = true;
+    m.needs_unlock = true;
     return m;
 }
 
@@ -96,15 +96,7 @@ std::vector<panel_model> build() {
     v.push_back(st7735("128x160", 2, 1, 128, 160));
     v.push_back(st7735("128x128", 2, 31, 128, 128));
     v.push_back(st7735("80x160", 28, 2, 80, 160));
-    panel_model gc;
-    gc.controller = "gc9a01";
-    gc.variant = "240x240";
-    gc.mem_cols = gc.mem_rows = gc.glass_w = gc.glass_h = 240;
-    gc.glass_bgr = true;
-    gc.glass_inverted = true;
-    gc.needs_unlock = true;
-    gc.vendor = gc9a01_vendor();
-    v.push_back(gc);
+    v.push_back(gc9a01());
     v.push_back(ilitek("ili9488", 320, 480, false, ili9488_vendor()));
     return v;
 }
