@@ -8,6 +8,7 @@
 #   ./build.sh firmware                 cross-build for Cortex-M0/M4F and check the objects (see tests/firmware)
 #   ./build.sh cross                    aarch64, armhf, Cortex-M0/M4F builds run under qemu: bit-identical results
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
+#   ./build.sh m0-bench                 Cortex-M0/M4F instructions per frame under qemu -> build/m0-bench/ (bench/m0)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 here=$(pwd)
@@ -80,8 +81,12 @@ fuzz)
     preset_build fuzz
     bash "$root/tests/fuzz/run_fuzzers.sh" "$root/build/fuzz" "${1:-30}"
     ;;
+m0-bench)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    bash "$root/bench/m0/run.sh" "$root"
+    ;;
 *)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'
     [ "$cmd" = help ] || exit 2
     ;;
 esac

@@ -1,0 +1,39 @@
+# The Cortex-M benchmark's programs (./build.sh m0-bench runs bench/m0/run.sh, which configures this
+# folder for cortex-m0, cortex-m4f and the host with Q3D_BUILD_M0_BENCH=ON).
+#   m0bench_<mode>       one program per shading mode (flat gouraud phong combined adaptive): only that
+#                        mode's kernel is linked, so its code size is the mode's
+#   m0bench_all          all five modes chosen at run time (the size table), features fixed
+#   m0bench_all_features all five modes and all 8 feature sets chosen at run time (shade::with_features)
+# Q3D_M0_BENCH_MESHES: the folder holding m0_bunny.hpp, m0_teapot.hpp, m0_sphere.hpp (q3d-sim meshc).
+set(Q3D_M0_BENCH_MESHES "" CACHE PATH "folder with the meshc headers m0_bunny/teapot/sphere.hpp")
+if(NOT EXISTS "${Q3D_M0_BENCH_MESHES}/m0_bunny.hpp")
+  message(FATAL_ERROR "Q3D_M0_BENCH_MESHES='${Q3D_M0_BENCH_MESHES}' has no m0_bunny.hpp (bench/m0/run.sh makes them)")
+endif()
+option(Q3D_M0_BENCH_TRADE_ROWS "also the full-frame trade rows (combined k 1..6, adaptive 0.5..8 LSB)" ON)
+
+set(m0bench_baremetal ${PROJECT_SOURCE_DIR}/tests/firmware/baremetal)
+set(m0bench_modes flat gouraud phong combined adaptive all all_features)
+foreach(index RANGE 6)
+  list(GET m0bench_modes ${index} name)
+  set(target m0bench_${name})
+  add_executable(${target} m0_bench.cpp)
+  target_link_libraries(${target} PRIVATE q3d::q3d)
+  target_include_directories(${target} PRIVATE ${Q3D_M0_BENCH_MESHES} ${PROJECT_SOURCE_DIR}/tests/firmware)
+  if(index LESS 6)
+    target_compile_definitions(${target} PRIVATE M0_BENCH_MODE=${index})
+  else()
+    target_compile_definitions(${target} PRIVATE M0_BENCH_MODE=5 M0_BENCH_RUNTIME_FEATURES)
+  endif()
+  if(Q3D_M0_BENCH_TRADE_ROWS)
+    target_compile_definitions(${target} PRIVATE M0_BENCH_TRADE_ROWS)
+  endif()
+  q3d_warnings(${target})
+  if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    # MPS2 memory map (qemu mps2-an385 for the M0 code, mps2-an386 for the M4F): 4 MiB flash, 4 MiB RAM.
+    target_sources(${target} PRIVATE ${m0bench_baremetal}/startup.cpp)
+    target_compile_definitions(${target} PRIVATE Q3D_FW_BAREMETAL)
+    target_link_options(${target} PRIVATE -nostartfiles --specs=nano.specs -T${m0bench_baremetal}/mps2-an386.ld
+      -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
+    set_target_properties(${target} PROPERTIES LINK_DEPENDS ${m0bench_baremetal}/mps2-an386.ld)
+  endif()
+endforeach()

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# run.sh ROOT: the Cortex-M benchmark (./build.sh m0-bench).
+#  1. meshes: q3d-sim meshc (the dev build's q3d-sim) writes the bunny, teapot and sphere headers;
+#  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os);
+#  3. runs each program under qemu-system-arm -icount shift=0 (mps2-an385 for the ARMv6-M code,
+#     mps2-an386 for the M4F) and natively on the host;
+#  4. fails unless every calibration is within 1 % and every frame CRC equals the host's;
+#  5. writes build/m0-bench/m0-bench.csv, m0-bench.md (tables.awk) and m0-sizes.md (sizes.sh), and
+#     prints the table.
+# Everything is deterministic: the same lib/ gives the same file.
+set -euo pipefail
+root=$1
+out="$root/build/m0-bench"
+jobs=$(nproc 2>/dev/null || echo 2)
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+run_modes=(flat gouraud phong combined adaptive)
+size_only=(all all_features)
+start=$(date +%s)
+mkdir -p "$out/meshes"
+
+# 1. Meshes (only when q3d-sim changed).
+cmake --preset dev -S "$root" >/dev/null
+cmake --build "$root/build/dev" -j "$jobs" --target q3d-sim
+sim="$root/build/dev/host_sim/q3d-sim"
+for s in bunny teapot sphere; do
+    h="$out/meshes/m0_$s.hpp"
+    if [ ! -f "$h" ] || [ "$sim" -nt "$h" ]; then "$sim" meshc --scene "$s" --name "m0_$s" -o "$h"; fi
+done
+
+# 2. Builds.
+configure() {  # dir [cmake args...]
+    local dir=$1; shift
+    cmake -S "$root" -B "$dir" -G Ninja -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_HOST_SIM=OFF -DQ3D_BUILD_PORTS=OFF \
+          -DQ3D_INSTALL=OFF -DQ3D_WARNINGS_AS_ERRORS=ON -DQ3D_BUILD_M0_BENCH=ON -DQ3D_M0_BENCH_MESHES="$out/meshes" \
+          "$@" >/dev/null
+}
+targets=()
+for m in "${run_modes[@]}"; do targets+=("m0bench_$m"); done
+configure "$out/native" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$out/native" -j "$jobs" --target "${targets[@]}"
+for cpu in cortex-m0 cortex-m4f; do
+    configure "$out/$cpu" -DCMAKE_BUILD_TYPE=MinSizeRel \
+              -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi-$cpu.cmake"
+    extra=()
+    [ "$cpu" = cortex-m0 ] && for m in "${size_only[@]}"; do extra+=("m0bench_$m"); done
+    cmake --build "$out/$cpu" -j "$jobs" --target "${targets[@]}" "${extra[@]}"
+done
+built=$(date +%s)
+
+# 3. Runs, $jobs at a time.
+run_qemu() {  # cpu mode
+    local board=mps2-an385
+    [ "$1" = cortex-m4f ] && board=mps2-an386
+    local txt="$out/$1/$2.txt"
+    rm -f "$txt"
+    timeout 900 qemu-system-arm -M "$board" -icount shift=0 -display none -monitor none -serial none \
+        -chardev file,id=semihost,path="$txt" -semihosting-config enable=on,target=native,chardev=semihost \
+        -kernel "$out/$1/bench/m0/m0bench_$2" </dev/null || echo "exit,$?" >>"$txt"
+}
+for m in "${run_modes[@]}"; do
+    "$out/native/bench/m0/m0bench_$m" >"$out/native/$m.txt" || echo "exit,$?" >>"$out/native/$m.txt"
+done
+for cpu in cortex-m0 cortex-m4f; do
+    for m in "${run_modes[@]}"; do
+        run_qemu "$cpu" "$m" &
+        while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    done
+done
+wait
+ran=$(date +%s)
+
+# 4. Checks: calibration, exit status, CRC against the host, per row.
+status=0
+for cpu in cortex-m0 cortex-m4f; do
+    for m in "${run_modes[@]}"; do
+        txt="$out/$cpu/$m.txt"
+        if ! awk -F, -v who="$cpu $m" '
+            $1 == "calibration" { seen = 1; e = $2 - $3; if (e < 0) e = -e; ok = $2 > 0 && e * 100 <= $2
+                printf "m0-bench: %s calibration: %d instructions expected, %d measured (%+.4f %%)\n", who, $2, $3, ($3 - $2) * 100 / $2
+                exit !ok }
+            END { if (!seen) exit 1 }' "$txt"; then
+            echo "m0-bench: $cpu $m: calibration missing or off by more than 1 %"; status=1
+        fi
+        if grep -qE '^(error|exit),' "$txt"; then
+            echo "m0-bench: $cpu $m failed:"; grep -E '^(error|exit),' "$txt" | sed 's/^/    /'; status=1
+        fi
+        if ! diff <(awk -F, '$1 == "row" { print $2, $3, $4, $5, $6, $10 }' "$out/native/$m.txt") \
+                  <(awk -F, '$1 == "row" { print $2, $3, $4, $5, $6, $10 }' "$txt") >"$out/$cpu/$m.crcdiff"; then
+            echo "m0-bench: $cpu $m: frame CRCs DIFFER from the host's (scene mode k budget band crc; < host, > $cpu):"
+            cat "$out/$cpu/$m.crcdiff"; status=1
+        fi
+    done
+done
+
+# 5. The CSV, the markdown tables and the size table.
+csv="$out/m0-bench.csv"
+echo "cpu,scene,mode,k,budget_lsb,band_lines,instructions,pixels,code_bytes,ram_bytes" >"$csv"
+for cpu in cortex-m0 cortex-m4f; do
+    for m in "${run_modes[@]}"; do
+        code=$(bash "$here/code_bytes.sh" "$out/$cpu/bench/m0/m0bench_$m")
+        awk -F, -v cpu="$cpu" -v code="$code" '$1 == "row" {
+            print cpu "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 "," $8 "," code "," $9 }' "$out/$cpu/$m.txt" >>"$csv"
+    done
+done
+calib=$(grep -h '^calibration,' "$out/cortex-m0/gouraud.txt" | head -1)
+awk -F, -v calib="$calib" -f "$here/tables.awk" "$csv" >"$out/m0-bench.md"
+bash "$here/sizes.sh" "$out" >"$out/m0-sizes.md"
+cat "$out/m0-bench.md" "$out/m0-sizes.md"
+echo
+echo "m0-bench: $(($(wc -l <"$csv") - 1)) rows in $csv; build $((built - start)) s, runs $((ran - built)) s," \
+     "total $(($(date +%s) - start)) s"
+[ $status -eq 0 ] && echo "m0-bench: every frame CRC equals the host's" || echo "m0-bench: FAILED"
+exit $status
