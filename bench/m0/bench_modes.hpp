@@ -6,12 +6,12 @@
 // (feature_specular), unless M0_BENCH_RUNTIME_FEATURES: then shade::with_features picks it per draw and
 // all 8 feature sets are linked.
 //
-// Every draw gets the pipeline's vertex cache (one clip_vertex per mesh vertex, as the simulator's
-// render passes it), carved from one caller-owned pool: vertex_bytes() tells what a mode needs.
+// Every draw gets caller-owned vertex memory (vertex_memory.hpp); vertex_bytes() tells what a mode needs.
 #pragma once
 #include <cstdint>
 
 #include "bench_scene.hpp"
+#include "vertex_memory.hpp"
 #include "q3d/shade/draw.hpp"
 #include "q3d/shade/select.hpp"
 
@@ -42,16 +42,13 @@ template <unsigned F>
     return m == mode::flat ? 0 : m == mode::gouraud ? q3d::shade::gouraud_varyings : q3d::shade::smooth_varyings<F>;
 }
 
-// Bytes of vertex cache per mesh vertex for mode m (the scene's features).
-[[nodiscard]] constexpr std::uint32_t vertex_bytes(mode m) {
-    const int nv = varyings<scene_features>(m);
-    return nv == 0 ? sizeof(q3d::clip_vertex<0>) : nv == 3 ? sizeof(q3d::clip_vertex<3>) : sizeof(q3d::clip_vertex<6>);
-}
+// Bytes of vertex memory per mesh vertex for mode m (the scene's features).
+[[nodiscard]] constexpr std::uint32_t vertex_bytes(mode m) { return entry_bytes(varyings<scene_features>(m)); }
 
-// The pool for the largest cache this program can need.
+// Per vertex, the largest entry this program can need.
 [[nodiscard]] constexpr std::uint32_t pool_vertex_bytes() {
 #if defined(M0_BENCH_RUNTIME_FEATURES)
-    return sizeof(q3d::clip_vertex<6>);
+    return entry_bytes(6);
 #else
     std::uint32_t b = 0;
     for (int m = 0; m < int(mode::all); ++m)
@@ -60,40 +57,36 @@ template <unsigned F>
 #endif
 }
 
-template <int NV>
-q3d::clip_vertex<NV>* cache_in(void* pool) {
-    return static_cast<q3d::clip_vertex<NV>*>(pool);
-}
-
 template <unsigned F, class Target, class Depth>
 q3d::status draw_with(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d,
-                      void* pool) {
+                      vertex_memory& vm) {
     namespace sh = q3d::shade;
     constexpr int nv = sh::smooth_varyings<F>;
     if constexpr (linked(mode::flat))
-        if (r.shading == mode::flat) return sh::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, cache_in<0>(pool));
+        if (r.shading == mode::flat) return sh::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<0>());
     if constexpr (linked(mode::gouraud))
         if (r.shading == mode::gouraud)
-            return sh::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, cache_in<sh::gouraud_varyings>(pool));
+            return sh::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<sh::gouraud_varyings>());
     if constexpr (linked(mode::phong))
-        if (r.shading == mode::phong) return sh::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, cache_in<nv>(pool));
+        if (r.shading == mode::phong) return sh::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<nv>());
     if constexpr (linked(mode::combined))
         if (r.shading == mode::combined)
-            return sh::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.k, cache_in<nv>(pool));
+            return sh::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.k, vm.get<nv>());
     if constexpr (linked(mode::adaptive))
         if (r.shading == mode::adaptive)
-            return sh::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.budget_q8, 6, cache_in<nv>(pool));
+            return sh::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.budget_q8, 6, vm.get<nv>());
     return q3d::status::bad_argument;
 }
 
 template <class Target, class Depth>
-q3d::status draw(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d, void* pool) {
+q3d::status draw(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d,
+                 vertex_memory& vm) {
 #if defined(M0_BENCH_RUNTIME_FEATURES)
     return q3d::shade::with_features(s.lt.features, [&](auto f) {
-        return draw_with<decltype(f)::value>(s, cfg, r, t, d, pool);
+        return draw_with<decltype(f)::value>(s, cfg, r, t, d, vm);
     });
 #else
-    return draw_with<scene_features>(s, cfg, r, t, d, pool);
+    return draw_with<scene_features>(s, cfg, r, t, d, vm);
 #endif
 }
 

@@ -78,8 +78,10 @@ inline q3d::status set_lighting(bench_scene& s) {
     return st;
 }
 
+// Every field is set here: the bare-metal start-up runs no constructors of globals.
 inline q3d::status make_scene(const q3d::mesh& m, bench_scene& s) {
     s.mesh = m;
+    s.cfg = q3d::draw_config{};
     const q3d::status st = set_camera(s);
     return st == q3d::status::ok ? set_lighting(s) : st;
 }

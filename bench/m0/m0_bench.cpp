@@ -3,12 +3,13 @@
 // bench/m0/run.sh builds it for cortex-m0, cortex-m4f and the host, runs it (qemu-system-arm
 // -icount shift=0) and requires the host's CRCs. Output lines (comma-separated):
 //   calibration,EXPECTED,MEASURED       the known loop (counter.hpp)
-//   static,BYTES                        static RAM besides the frame buffers and the vertex cache pool
-//   row,SCENE,MODE,K,BUDGET,BAND_LINES,INSTRUCTIONS,PIXELS,RAM_BYTES,CRC32,STACK_BYTES,CACHE_BYTES
+//   static,BYTES                        static RAM besides the frame buffers and the vertex memory pools
+//   memory,KIND                         the vertex memory the draws get (vertex_memory.hpp)
+//   row,SCENE,MODE,K,BUDGET,BAND_LINES,INSTRUCTIONS,PIXELS,RAM_BYTES,CRC32,STACK_BYTES,VERTEX_BYTES
 //   error,SCENE,MODE,STATUS             a draw that did not return ok (the program then exits 1)
 // INSTRUCTIONS: clearing the colour and depth buffers (or each band) and drawing, not the CRC;
 // PIXELS: pixels the mesh covers (depth written); RAM_BYTES: colour + depth (frame or band) + the
-// vertex cache (bench_modes.hpp) + the program's other static RAM (scene, lighting, specular table) +
+// vertex memory (vertex_memory.hpp) + the program's other static RAM (scene, lighting, specular table) +
 // the stack high-water.
 #include <cstdint>
 
@@ -35,10 +36,15 @@ constexpr const q3d::mesh* scene_meshes[] = {&m0_bunny, &m0_teapot, &m0_sphere};
 constexpr int band_choices[] = {0, 8, 16};
 constexpr std::uint32_t max_of(std::uint32_t a, std::uint32_t b) { return a > b ? a : b; }
 constexpr std::uint32_t max_vertices = max_of(m0_bunny.vertex_count, max_of(m0_teapot.vertex_count, m0_sphere.vertex_count));
+constexpr std::uint32_t max_triangles =
+    max_of(m0_bunny.triangle_count, max_of(m0_teapot.triangle_count, m0_sphere.triangle_count));
+constexpr int most_bands = frame_height / 8;  // the smallest band choice
 
 q3d::rgb565 color_buffer[pixel_count];
 std::uint16_t depth_buffer[pixel_count];
 alignas(8) std::uint8_t vertex_pool[max_vertices * pool_vertex_bytes()];
+std::uint16_t bin_pool[bin_bytes(max_triangles, most_bands) / 2 + 1];
+vertex_memory vertices(vertex_pool, bin_pool);
 bench_scene scene;
 
 struct result {
@@ -61,7 +67,7 @@ result full_frame(const row& r) {
     q3d::depth_buffer z(depth_buffer, frame_width, frame_height);
     q3d::clear(fb, q3d::rgb565::from_rgb8(0, 0, 0));
     z.clear(0xFFFF);
-    res.status = draw(scene, scene.cfg, r, fb, &z, vertex_pool);
+    res.status = draw(scene, scene.cfg, r, fb, &z, vertices);
     res.instructions = instructions_now() - t0;
     consume(crc, res.pixels, color_buffer, depth_buffer, pixel_count);
     res.crc = crc.value();
@@ -79,7 +85,7 @@ result banded_frame(const row& r) {
             q3d::clear(band, q3d::rgb565::from_rgb8(0, 0, 0));
             q3d::draw_config cfg = scene.cfg;
             cfg.raster.clip = band.bounds();
-            return draw(scene, cfg, r, band, z, vertex_pool);
+            return draw(scene, cfg, r, band, z, vertices);
         },
         [&](const q3d::framebuffer<q3d::rgb565>& band) {
             const std::uint64_t c0 = instructions_now();
@@ -98,7 +104,8 @@ std::uint32_t static_ram_besides_frame() {
         return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(b) - reinterpret_cast<std::uintptr_t>(a));
     };
     return bytes(&__bss_start, &__bss_end) + bytes(&__data_start, &__data_end) -
-           static_cast<std::uint32_t>(sizeof color_buffer + sizeof depth_buffer + sizeof vertex_pool);
+           static_cast<std::uint32_t>(sizeof color_buffer + sizeof depth_buffer + sizeof vertex_pool +
+                                      sizeof bin_pool);
 #else
     return 0;
 #endif
@@ -112,7 +119,9 @@ void print_row(const row& r, const result& res) {
         return;
     }
     const int lines = r.band_lines > 0 ? r.band_lines : frame_height;
-    const std::uint32_t cache = scene.mesh.vertex_count * vertex_bytes(r.shading);
+    const int bands = r.band_lines > 0 ? (frame_height + r.band_lines - 1) / r.band_lines : 1;
+    const std::uint32_t cache =
+        scene.mesh.vertex_count * vertex_bytes(r.shading) + bin_bytes(scene.mesh.triangle_count, bands);
     const auto ram = static_cast<std::uint64_t>(q3d::band_bytes<q3d::rgb565>(frame_width, lines, true)) + cache +
                      static_ram_besides_frame() + res.stack;
     l.text("row,").text(scene_names[r.scene]).sep().text(mode_names[int(r.shading)]).sep();
@@ -124,6 +133,7 @@ void print_row(const row& r, const result& res) {
 }
 
 bool run_row(const row& r) {
+    vertices.start_frame(r.band_lines, frame_height);
     std::uint32_t* const stack_low = fill_stack();
     result res = r.band_lines > 0 ? banded_frame(r) : full_frame(r);
     res.stack = stack_high_water(stack_low);
@@ -167,6 +177,7 @@ int main() {
     const calibration c = calibrate();
     line().text("calibration,").num(c.expected).sep().num(c.measured).end();
     line().text("static,").num(static_ram_besides_frame()).end();
+    line().text("memory,").text(vertex_memory_kind).end();
     bool ok = true;
     for (int s = 0; s < 3; ++s) {
         if (make_scene(*scene_meshes[s], scene) != q3d::status::ok) {

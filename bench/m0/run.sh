@@ -4,7 +4,8 @@
 #  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os);
 #  3. runs each program under qemu-system-arm -icount shift=0 (mps2-an385 for the ARMv6-M code,
 #     mps2-an386 for the M4F) and natively on the host;
-#  4. fails unless every calibration is within 1 % and every frame CRC equals the host's;
+#  4. fails unless every calibration is within 1 % and every frame CRC equals the host's (and every
+#     banded frame's CRC its full frame's);
 #  5. writes build/m0-bench/m0-bench.csv, m0-bench.md (tables.awk) and m0-sizes.md (sizes.sh), and
 #     prints the table.
 # Everything is deterministic: the same lib/ gives the same file.
@@ -90,6 +91,14 @@ for cpu in cortex-m0 cortex-m4f; do
             cat "$out/$cpu/$m.crcdiff"; status=1
         fi
     done
+done
+for m in "${run_modes[@]}"; do  # bands are bit-identical to the full frame (band.hpp)
+    awk -F, -v m="$m" '$1 == "row" { key = $2 SUBSEP $3 SUBSEP $4 SUBSEP $5
+            if ($6 == 0) full[key] = $10; else band[key, $6] = $10 }
+        END { bad = 0
+              for (k in band) { split(k, w, SUBSEP); f = w[1] SUBSEP w[2] SUBSEP w[3] SUBSEP w[4]
+                  if (band[k] != full[f]) { print "m0-bench: " m " " w[1] " " w[5] "-line bands: CRC " band[k] " != full frame " full[f]; bad = 1 } }
+              exit bad }' "$out/native/$m.txt" || status=1
 done
 
 # 5. The CSV, the markdown tables and the size table.

@@ -8,6 +8,23 @@ out=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 dir="$out/cortex-m0/bench/m0"
 kib() { awk -v b="$1" 'BEGIN { printf "%.1f", b / 1024 }'; }
+# The benchmark's own code inside code_bytes: main (the row loops, inlined), the CRC, the counter, the
+# text output and the start-up; scene set-up (set_camera, set_lighting) is what a firmware needs too.
+harness_bytes() {
+    arm-none-eabi-nm -S -C --defined-only "$1" | awk '
+        $3 ~ /^[TtWwRr]$/ {
+            name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
+            if (name ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|vectors)|^m0bench::(crc32|line|fill_stack|known_loop)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/)
+                s += ("0x" $2) + 0 }
+        END { print s + 0 }'
+}
+
+# "name<TAB>bytes" of every defined code or const symbol but the mesh data.
+nm_rows() {
+    arm-none-eabi-nm -S -C --defined-only "$1" | awk '$3 ~ /^[TtWwRrVv]$/ {
+        name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
+        if (name !~ /^m0_(bunny|teapot|sphere)/) printf "%s\t%d\n", name, ("0x" $2) + 0 }'
+}
 
 # program, what it links, target in KiB (0: none)
 programs=(
@@ -20,10 +37,10 @@ programs=(
     "all_features|all five modes and all 8 feature sets chosen at run time|40"
 )
 echo "Code: cortex-m0, -Os, without the mesh data (bench/m0/code_bytes.sh); RAM: the bunny rows of the"
-echo "program's mode (buffers + vertex cache + other static RAM + measured stack), in bytes."
+echo "program's mode (buffers + vertex memory + other static RAM + measured stack), in bytes."
 echo
-echo "| program | links | code bytes | KiB | target | RAM full frame | RAM 16-line bands | RAM 8-line bands |"
-echo "|---|---|---:|---:|---:|---|---|---|"
+echo "| program | links | code bytes | KiB | of which harness | target | RAM full frame | RAM 16-line bands | RAM 8-line bands |"
+echo "|---|---|---:|---:|---:|---|---|---|---|"
 missed=()
 for p in "${programs[@]}"; do
     IFS='|' read -r name what target <<<"$p"
@@ -46,13 +63,27 @@ for p in "${programs[@]}"; do
             i=$((i + 1))
         done
     fi
-    echo "| m0bench_$name | $what | $code | $(kib "$code") | $verdict | ${ram[0]} | ${ram[1]} | ${ram[2]} |"
+    echo "| m0bench_$name | $what | $code | $(kib "$code") | $(harness_bytes "$dir/m0bench_$name") | $verdict | ${ram[0]} | ${ram[1]} | ${ram[2]} |"
 done
 for name in "${missed[@]}"; do
     echo
-    echo "Largest symbols of m0bench_$name (arm-none-eabi-nm --size-sort -S -C, bytes; mesh data left out):"
+    echo "Where the code of m0bench_$name goes (bytes by part; arm-none-eabi-nm -S -C, mesh data left out), then its"
+    echo "largest symbols (arm-none-eabi-nm --size-sort):"
     echo
-    arm-none-eabi-nm --size-sort -S -C --defined-only "$dir/m0bench_$name" |
-        awk '$3 ~ /^[TtWwRrVv]$/ && $4 !~ /^m0_(bunny|teapot|sphere)/' | tail -8 | tac |
-        while read -r _ size _ sym; do echo "- $((16#$size)) \`${sym:0:110}\`"; done
+    nm_rows "$dir/m0bench_$name" | awk -F'\t' '
+        function part(n) {
+            if (n ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|vectors)|^m0bench::(crc32|line|fill_stack|known_loop)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/) return "benchmark harness"
+            if (n ~ /^__|^mem(cpy|set|move)$/) return "libgcc / libc (64-bit multiply and divide, memcpy)"
+            if (n ~ /look_at|perspective|focal_length|sin_table|rotation|set_camera|set_lighting|shade::prepare|pow_table::build|unit_exact|orthonormal|ratio\(|operator\*\(q3d::mat4/) return "scene set-up (camera, projection, lighting, specular table)"
+            if (n ~ /rasterize_triangle|edge_dda|make_plane|emit_rows|plane/) return "rasterizer (triangle set-up, edges, planes)"
+            if (n ~ /draw_indexed|draw_polygon|geo::|clip|viewport|project|transform/) return "geometry (vertex loop, clip, project, triangulate)"
+            if (n ~ /shade::/) return "shading (vertex lighting, span kernels)"
+            return "other"
+        }
+        { bytes[part($1)] += $2; total += $2 }
+        END { for (p in bytes) printf "- %s: %d\n", p, bytes[p] | "sort -t: -k2 -nr"; close("sort -t: -k2 -nr")
+              printf "- total: %d\n", total }'
+    echo
+    nm_rows "$dir/m0bench_$name" | sort -t$'\t' -k2 -nr | awk 'NR <= 8' |
+        while IFS=$'\t' read -r sym size; do echo "- $size \`${sym:0:110}\`"; done
 done
