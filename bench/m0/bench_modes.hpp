@@ -9,6 +9,7 @@
 // Every draw gets caller-owned vertex memory (vertex_memory.hpp); vertex_bytes() tells what a mode needs.
 #pragma once
 #include <cstdint>
+#include <tuple>
 
 #include "bench_scene.hpp"
 #include "vertex_memory.hpp"
@@ -36,10 +37,36 @@ struct row {
     int band_lines;
 };
 
-// Varyings per vertex of a mode's vertex stage (draw.hpp).
+using target_type = q3d::framebuffer<q3d::rgb565>;
+using depth_type = q3d::depth_buffer;
+
+// The NV of a draw_* function's cache parameter (its last), read from its declaration, so the
+// benchmark follows whatever each mode's vertex stage carries (adaptive may carry more than phong).
+template <class T>
+struct cache_nv;
+template <int NV>
+struct cache_nv<q3d::clip_vertex<NV>*> {
+    static constexpr int value = NV;
+};
+template <class R, class... Args>
+constexpr int last_parameter_nv(R (*)(Args...)) {
+    return cache_nv<std::tuple_element_t<sizeof...(Args) - 1, std::tuple<Args...>>>::value;
+}
+
+// Varyings per vertex of a mode's vertex stage, for the features F (unevaluated: links nothing).
 template <unsigned F>
 [[nodiscard]] constexpr int varyings(mode m) {
-    return m == mode::flat ? 0 : m == mode::gouraud ? q3d::shade::gouraud_varyings : q3d::shade::smooth_varyings<F>;
+    namespace sh = q3d::shade;
+    using spec = sh::specular_table;
+    using D = depth_type;
+    switch (m) {
+    case mode::flat: return last_parameter_nv(decltype(&sh::draw_flat<F, target_type, D, 1, spec>){});
+    case mode::gouraud: return last_parameter_nv(decltype(&sh::draw_gouraud<F, target_type, D, 1, spec>){});
+    case mode::phong: return last_parameter_nv(decltype(&sh::draw_phong<F, target_type, D, 1>){});
+    case mode::combined:
+        return last_parameter_nv(decltype(&sh::draw_combined<F, sh::partial_segment::reciprocal, target_type, D, 1>){});
+    default: return last_parameter_nv(decltype(&sh::draw_adaptive<F, target_type, D, 1>){});
+    }
 }
 
 // Bytes of vertex memory per mesh vertex for mode m (the scene's features).
@@ -61,20 +88,22 @@ template <unsigned F, class Target, class Depth>
 q3d::status draw_with(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d,
                       vertex_memory& vm) {
     namespace sh = q3d::shade;
-    constexpr int nv = sh::smooth_varyings<F>;
     if constexpr (linked(mode::flat))
-        if (r.shading == mode::flat) return sh::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<0>());
+        if (r.shading == mode::flat) return sh::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::flat)>());
     if constexpr (linked(mode::gouraud))
         if (r.shading == mode::gouraud)
-            return sh::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<sh::gouraud_varyings>());
+            return sh::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::gouraud)>());
     if constexpr (linked(mode::phong))
-        if (r.shading == mode::phong) return sh::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<nv>());
+        if (r.shading == mode::phong)
+            return sh::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::phong)>());
     if constexpr (linked(mode::combined))
         if (r.shading == mode::combined)
-            return sh::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.k, vm.get<nv>());
+            return sh::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.k,
+                                        vm.get<varyings<F>(mode::combined)>());
     if constexpr (linked(mode::adaptive))
         if (r.shading == mode::adaptive)
-            return sh::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.budget_q8, 6, vm.get<nv>());
+            return sh::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.budget_q8, 6,
+                                        vm.get<varyings<F>(mode::adaptive)>());
     return q3d::status::bad_argument;
 }
 

@@ -32,7 +32,10 @@ using vertex_entry = q3d::clip_vertex<NV>;
 #endif
 
 [[nodiscard]] constexpr std::uint32_t entry_bytes(int nv) {
-    return nv == 0 ? sizeof(vertex_entry<0>) : nv == 3 ? sizeof(vertex_entry<3>) : sizeof(vertex_entry<6>);
+    constexpr std::uint32_t bytes[] = {sizeof(vertex_entry<0>), sizeof(vertex_entry<1>), sizeof(vertex_entry<2>),
+                                       sizeof(vertex_entry<3>), sizeof(vertex_entry<4>), sizeof(vertex_entry<5>),
+                                       sizeof(vertex_entry<6>), sizeof(vertex_entry<7>), sizeof(vertex_entry<8>)};
+    return bytes[nv];
 }
 
 // Bin-list bytes of a banded frame (0 for a full frame or without band_frame).
@@ -84,6 +87,7 @@ private:
 #if defined(M0_BENCH_BAND_FRAME)
     template <int NV>
     q3d::band_frame<NV>& frame() {
+        static_assert(NV == 0 || NV == 3 || NV == 6, "a band_frame member for this NV");
         if constexpr (NV == 0) return f0_;
         else if constexpr (NV == 3) return f3_;
         else return f6_;
