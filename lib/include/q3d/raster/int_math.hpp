@@ -1,30 +1,12 @@
-// q3d/raster/int_math.hpp - exact 64-bit integer helpers for triangle setup (per triangle, never per pixel).
-//
-// All take a positive divisor and operands whose magnitude stays below 2^62, so nothing overflows.
+// q3d/raster/int_math.hpp - small integer helpers of the triangle setup (per triangle, never per pixel):
+// the modular 32-bit views of a 64-bit value and 64-bit min/max/abs. The divisions (floor_div,
+// ceil_div, round_half_up_div) are math/intdiv.hpp's, included here for the rasterizer's files.
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/intdiv.hpp"
+
 namespace q3d::detail {
-
-// floor(n / d) for d > 0. Exact; operands that fit 32 bits take a 32-bit division (on a Cortex-M a
-// hardware or short library divide instead of the long 64-bit routine).
-[[nodiscard]] constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-    if (n >= -0x7FFFFFFF && n <= 0x7FFFFFFF && d <= 0x7FFFFFFF) {
-        const std::int32_t n32 = static_cast<std::int32_t>(n), d32 = static_cast<std::int32_t>(d);
-        std::int32_t q = n32 / d32;
-        if ((n32 % d32) != 0 && n32 < 0) --q;
-        return q;
-    }
-    std::int64_t q = n / d;
-    if ((n % d) != 0 && n < 0) --q;
-    return q;
-}
-
-// ceil(n / d) for d > 0.
-[[nodiscard]] constexpr std::int64_t ceil_div(std::int64_t n, std::int64_t d) { return -floor_div(-n, d); }
-
-// n / d rounded to nearest, ties toward +infinity, for d > 0.
-[[nodiscard]] constexpr std::int64_t round_div(std::int64_t n, std::int64_t d) { return floor_div(n + d / 2, d); }
 
 // The low 32 bits of v (two's complement), as uint32: the modular image used by span arithmetic.
 [[nodiscard]] constexpr std::uint32_t low32(std::int64_t v) {

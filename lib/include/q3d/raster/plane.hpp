@@ -60,7 +60,7 @@ struct plane_frame {
     f.e2y = cy - ay;
     const std::int64_t area2 = f.e1x * f.e2y - f.e1y * f.e2x;
     f.negative = area2 < 0;
-    f.area2 = f.negative ? -area2 : area2;  // round_div needs a positive divisor
+    f.area2 = f.negative ? -area2 : area2;  // the divisions need a positive divisor
     const std::int64_t s = std::int64_t(1) << sub_bits;
     f.rx = static_cast<std::int32_t>(ax >> sub_bits);
     f.ry = static_cast<std::int32_t>(ay >> sub_bits);
@@ -79,9 +79,9 @@ struct plane_frame {
     const std::int64_t num_y = sign * (d2 * f.e1x - d1 * f.e2x);
     const std::int64_t scale = std::int64_t(1) << (16 + f.sub_bits);
     plane p{};
-    p.step_x = low32(round_div(num_x * scale, f.area2));
-    p.step_y = low32(round_div(num_y * scale, f.area2));
-    const std::int64_t frac = round_div((num_x * f.ox + num_y * f.oy) * 65536, f.area2);
+    p.step_x = low32(round_half_up_div(num_x * scale, f.area2));
+    p.step_y = low32(round_half_up_div(num_y * scale, f.area2));
+    const std::int64_t frac = round_half_up_div((num_x * f.ox + num_y * f.oy) * 65536, f.area2);
     p.base = low32(va * 65536 + frac + bias);
     p.rx = f.rx;
     p.ry = f.ry;

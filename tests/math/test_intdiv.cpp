@@ -1,0 +1,114 @@
+// tests/math/test_intdiv.cpp - the rounding divisions of math/intdiv.hpp against a 128-bit reference:
+// every int16 numerator with every divisor 1..256, every positive int16 divisor with the boundary
+// numerators, int32 and int64 boundary sets, and seeded sweeps over all magnitudes.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+
+#include "q3d/math/intdiv.hpp"
+#include "seed.hpp"
+
+using namespace q3d;
+
+namespace {
+
+using i128 = __int128;
+
+// The exact quotients, by a different method: the truncated 128-bit quotient, adjusted.
+i128 ref_floor(i128 n, i128 d) { return n / d - ((n % d != 0 && n < 0) ? 1 : 0); }
+i128 ref_ceil(i128 n, i128 d) { return n / d + ((n % d != 0 && n > 0) ? 1 : 0); }
+i128 ref_half_up(i128 n, i128 d) { return ref_floor(2 * n + d, 2 * d); }  // floor(n/d + 1/2)
+// Mirrored half-up: a negative tie goes toward -infinity, away from zero.
+i128 ref_half_away(i128 n, i128 d) { return n < 0 ? -ref_half_up(-n, d) : ref_half_up(n, d); }
+
+// Mismatches of all four int64 forms at (n, d); 0 when every one is exact.
+int mismatches64(std::int64_t n, std::int64_t d) {
+    return (floor_div(n, d) != ref_floor(n, d)) + (ceil_div(n, d) != ref_ceil(n, d)) +
+           (round_half_up_div(n, d) != ref_half_up(n, d)) + (round_half_away_div(n, d) != ref_half_away(n, d));
+}
+int mismatches32(std::int32_t n, std::int32_t d) {
+    return (floor_div(n, d) != ref_floor(n, d)) + (ceil_div(n, d) != ref_ceil(n, d)) +
+           (round_half_up_div(n, d) != ref_half_up(n, d)) + (round_half_away_div(n, d) != ref_half_away(n, d));
+}
+
+const std::int64_t edges64[] = {0, 1, -1, 2, -2, 3, -3, 5, -5, 0x7FFF, -0x8000, 0xFFFF, 0x10000, -0x10000,
+                                INT32_MAX, INT32_MIN, std::int64_t(INT32_MAX) + 1, std::int64_t(INT32_MIN) - 1,
+                                0xFFFFFFFF, 0x100000000, -0x100000000, INT64_MAX, INT64_MIN, INT64_MAX - 1,
+                                INT64_MIN + 1, 1000000007, -1000000007, std::int64_t(1) << 62};
+
+// The int32 overload must be the one chosen for two int32 operands, the int64 one for anything else.
+static_assert(std::is_same_v<decltype(floor_div(std::int32_t(1), std::int32_t(1))), std::int32_t>);
+static_assert(std::is_same_v<decltype(floor_div(std::int64_t(1), 2)), std::int64_t>);
+static_assert(floor_div(-7, 2) == -4 && ceil_div(-7, 2) == -3 && round_half_up_div(-5, 2) == -2 &&
+              round_half_away_div(-5, 2) == -3 && round_half_away_div(5, 2) == 3);
+
+} // namespace
+
+TEST(IntDiv, EveryInt16NumeratorBySmallDivisors) {
+    int bad = 0;
+    for (std::int32_t d = 1; d <= 256; ++d)
+        for (std::int32_t n = -32768; n <= 32767; ++n) bad += mismatches32(n, d) + mismatches64(n, d);
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(IntDiv, EveryInt16DivisorByBoundaryNumerators) {
+    int bad = 0;
+    for (std::int32_t d = 1; d <= 32767; ++d)
+        for (std::int64_t n : edges64) {
+            bad += mismatches64(n, d);
+            if (n >= INT32_MIN && n <= INT32_MAX) bad += mismatches32(static_cast<std::int32_t>(n), d);
+            bad += mismatches64(n >> 20, d);  // mid-size numerators too
+        }
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(IntDiv, BoundarySets) {
+    for (std::int64_t n : edges64)
+        for (std::int64_t d : edges64) {
+            if (d <= 0) continue;
+            EXPECT_EQ(mismatches64(n, d), 0) << n << " / " << d;
+            if (n >= INT32_MIN && n <= INT32_MAX && d <= INT32_MAX) {
+                EXPECT_EQ(mismatches32(static_cast<std::int32_t>(n), static_cast<std::int32_t>(d)), 0) << n << " / " << d;
+            }
+        }
+}
+
+// Every tie, both signs: n = (2k + 1) * d / 2 for even d.
+TEST(IntDiv, Ties) {
+    for (std::int64_t d : {std::int64_t(2), std::int64_t(4), std::int64_t(6), std::int64_t(256), std::int64_t(65536),
+                           std::int64_t(0x40000000), std::int64_t(0x100000000)}) {
+        for (std::int64_t k : {-3, -2, -1, 0, 1, 2}) {
+            const std::int64_t n = (2 * k + 1) * (d / 2);
+            EXPECT_EQ(round_half_up_div(n, d), k + 1) << n << " / " << d;
+            EXPECT_EQ(round_half_away_div(n, d), k >= 0 ? k + 1 : k) << n << " / " << d;
+        }
+    }
+}
+
+// d <= 0 is a caller bug: defined as 0, no trap.
+TEST(IntDiv, NonPositiveDivisorGivesZero) {
+    for (std::int64_t n : edges64)
+        for (std::int64_t d : {std::int64_t(0), std::int64_t(-1), INT64_MIN}) {
+            EXPECT_EQ(floor_div(n, d), 0);
+            EXPECT_EQ(ceil_div(n, d), 0);
+            EXPECT_EQ(round_half_up_div(n, d), 0);
+            EXPECT_EQ(round_half_away_div(n, d), 0);
+        }
+    EXPECT_EQ(floor_div(std::int32_t(INT32_MIN), std::int32_t(-1)), 0);
+}
+
+TEST(IntDiv, SeededSweep) {
+    const std::uint64_t seed = q3d_test::sweep_seed("IntDiv.SeededSweep");
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 1000000; ++i) {
+        const std::int64_t n = static_cast<std::int64_t>(rng()) >> (rng() % 64);
+        std::int64_t d = static_cast<std::int64_t>(rng() >> 1) >> (rng() % 63);
+        if (d == 0) d = 1;
+        ASSERT_EQ(mismatches64(n, d), 0) << n << " / " << d << " seed " << seed;
+        const std::int32_t n32 = static_cast<std::int32_t>(n >> 32), d32 = static_cast<std::int32_t>(d >> 32) | 1;
+        if (d32 > 0) {
+            ASSERT_EQ(mismatches32(n32, d32), 0) << n32 << " / " << d32 << " seed " << seed;
+        }
+    }
+}
