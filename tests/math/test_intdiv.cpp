@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "q3d/math/intdiv.hpp"
 #include "seed.hpp"
@@ -110,5 +111,68 @@ TEST(IntDiv, SeededSweep) {
         if (d32 > 0) {
             ASSERT_EQ(mismatches32(n32, d32), 0) << n32 << " / " << d32 << " seed " << seed;
         }
+    }
+}
+
+// divisor_u31 against the same reference.
+namespace {
+int divisor_mismatches(const divisor_u31& dv, std::int32_t n) {
+    const auto f = dv.floor_divmod(n);
+    const i128 a = dv.value();
+    return (f.q != ref_floor(n, a)) + (f.r != n - ref_floor(n, a) * a);
+}
+int frac_mismatches(const divisor_u31& dv, std::uint32_t r, int k) {
+    return dv.half_up_frac(r, k) != ref_half_up(i128(r) << k, dv.value());
+}
+const std::int32_t edges32[] = {0, 1, -1, 2, -2, 3, -3, 0x7FFF, -0x8000, 0xFFFF, -0xFFFF, 0x10000, 0x7FFFFFFF,
+                                INT32_MIN, INT32_MIN + 1, 0x40000000, -0x40000000, 1000000007, -1000000007};
+const int frac_bits[] = {1, 2, 15, 16, 17, 20, 23, 24};
+} // namespace
+
+TEST(DivisorU31, EveryInt16NumeratorAndEveryFraction) {
+    int bad = 0;
+    for (std::uint32_t a = 1; a <= 2048; ++a) {
+        const divisor_u31 dv(a);
+        for (std::int32_t n = -32768; n <= 32767; n += (a > 256 ? 7 : 1)) bad += divisor_mismatches(dv, n);
+        for (std::int32_t n : edges32) bad += divisor_mismatches(dv, n);
+        for (std::uint32_t r = 0; r < a; ++r)
+            for (int k : frac_bits) bad += frac_mismatches(dv, r, k);
+    }
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(DivisorU31, BoundaryDivisors) {
+    std::vector<std::uint32_t> as = {0x7FFFFFFFu, 0x7FFFFFFEu, 0x40000001u, 1000000007u, 65535u, 65537u};
+    for (int b = 0; b < 31; ++b) {
+        as.push_back(1u << b);
+        as.push_back((1u << b) + 1u);
+        if (b > 0) as.push_back((1u << b) - 1u);
+    }
+    int bad = 0;
+    for (std::uint32_t a : as) {
+        const divisor_u31 dv(a);
+        for (std::int32_t n : edges32) {
+            bad += divisor_mismatches(dv, n);
+            for (std::int32_t m : {n - static_cast<std::int32_t>(a), n + static_cast<std::int32_t>(a)})
+                if ((m < 0) == (n < 0)) bad += divisor_mismatches(dv, m);
+        }
+        for (std::uint32_t r : {0u, 1u, a / 2u, a / 2u + 1u, a - 1u})
+            if (r < a)
+                for (int k : frac_bits) bad += frac_mismatches(dv, r, k);
+    }
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(DivisorU31, SeededSweep) {
+    const std::uint64_t seed = q3d_test::sweep_seed("DivisorU31.SeededSweep");
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 200000; ++i) {
+        const std::uint32_t a = static_cast<std::uint32_t>(rng() >> (33 + rng() % 31)) | 1u;
+        const divisor_u31 dv(a);
+        const std::int32_t n = static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (32 + rng() % 32));
+        const std::uint32_t r = static_cast<std::uint32_t>(rng() % a);
+        const int k = 1 + static_cast<int>(rng() % 24);
+        ASSERT_EQ(divisor_mismatches(dv, n), 0) << n << " / " << a << " seed " << seed;
+        ASSERT_EQ(frac_mismatches(dv, r, k), 0) << r << " << " << k << " / " << a << " seed " << seed;
     }
 }

@@ -17,14 +17,16 @@ struct coverage_result {
     bool order_ok = true;  // rows strictly increasing, spans non-empty and inside the clip
 };
 
-inline coverage_result compare_coverage(pt a, pt b, pt c, int sub_bits, q3d::rect clip,
-                                        q3d::cull_mode cull = q3d::cull_mode::none) {
+// One path of the set-up (raster_config::wide_setup) against the reference.
+inline coverage_result compare_coverage_path(pt a, pt b, pt c, int sub_bits, q3d::rect clip, q3d::cull_mode cull,
+                                             bool wide_setup) {
     mock_target<> m(clip);
     coverage_result r;
     q3d::raster_config cfg;
     cfg.sub_bits = sub_bits;
     cfg.clip = clip;
     cfg.cull = cull;
+    cfg.wide_setup = wide_setup;
     int last_y = clip.y0 - 1;
     const q3d::status st = q3d::rasterize_triangle(sv(a.x, a.y), sv(b.x, b.y), sv(c.x, c.y), cfg,
                                                    [&](const q3d::span<0>& s) {
@@ -50,6 +52,17 @@ inline coverage_result compare_coverage(pt a, pt b, pt c, int sub_bits, q3d::rec
             r.covered += got;
         }
     if (r.covered != m.writes) r.mismatches += m.writes - r.covered;
+    return r;
+}
+
+// Both set-up paths must match the reference: the 32-bit one (taken where setup_fits32 allows) and
+// the 64-bit one forced for every triangle. Mismatches add up; covered is the automatic path's.
+inline coverage_result compare_coverage(pt a, pt b, pt c, int sub_bits, q3d::rect clip,
+                                        q3d::cull_mode cull = q3d::cull_mode::none) {
+    coverage_result r = compare_coverage_path(a, b, c, sub_bits, clip, cull, false);
+    const coverage_result wide = compare_coverage_path(a, b, c, sub_bits, clip, cull, true);
+    r.mismatches += wide.mismatches + (wide.covered != r.covered);
+    r.order_ok = r.order_ok && wide.order_ok;
     return r;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "q3d/raster/rasterize.hpp"
 #include "raster_support.hpp"
@@ -37,12 +38,14 @@ struct worst {
     double var_err = 0, var_ratio = 0, z_below = 0, z_above = 0, z_ratio = 0;
 };
 
-// Rasterizes abc into `clip` and checks the first and last pixel of every span.
+// Rasterizes abc into `clip` and checks the first and last pixel of every span, on both set-up paths.
 void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, worst& w) {
+    for (bool wide : {false, true}) {
     q3d::raster_config cfg;
     cfg.sub_bits = n;
     cfg.clip = clip;
     cfg.cull = q3d::cull_mode::none;
+    cfg.wide_setup = wide;
     const double s = double(1 << n);
     const plane_d pz = exact_plane(a, b, c, a.z, b.z, c.z);
     plane_d pv[NV];
@@ -76,6 +79,7 @@ void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, 
         }
     });
     EXPECT_EQ(st, q3d::status::ok);
+    }
 }
 
 vtx make(std::int64_t x, std::int64_t y, std::mt19937& rng, bool extremes) {
@@ -169,6 +173,70 @@ TEST(RasterPlanes, DepthAtTheNearPlaneNeverWraps) {
         EXPECT_EQ(st, q3d::status::ok);
         EXPECT_LT(worst_z >> 16, 1u) << n;
     }
+}
+
+// Every span field, for comparing the two set-up paths bit for bit.
+std::vector<std::int64_t> spans_of(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, bool wide) {
+    q3d::raster_config cfg;
+    cfg.sub_bits = n;
+    cfg.clip = clip;
+    cfg.cull = q3d::cull_mode::none;
+    cfg.wide_setup = wide;
+    std::vector<std::int64_t> out;
+    const q3d::status st = q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) {
+        out.insert(out.end(), {sp.y, sp.x0, sp.x1, sp.z, sp.dz});
+        for (int i = 0; i < NV; ++i) out.insert(out.end(), {sp.v[i], sp.dv[i]});
+    });
+    EXPECT_EQ(st, q3d::status::ok);
+    return out;
+}
+
+// The 32-bit set-up (plane32.hpp, edge_dda<int32_t>) against the 64-bit one: identical spans for
+// random triangles of every size around the setup_fits32 limit, thin ones with wrapping steps and
+// full-range attributes; both paths must actually be taken.
+TEST(RasterPlanes, BothSetupPathsGiveIdenticalSpans) {
+    std::mt19937 rng(seed("RasterPlanes.BothPaths"));
+    long narrow = 0, wide = 0, spans = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t s = std::int64_t(1) << n;
+        for (int k = 0; k <= 14; ++k) {
+            std::uniform_int_distribution<std::int64_t> off(-(std::int64_t(1) << k), std::int64_t(1) << k),
+                centre(-10 * s, 40 * s), thin(0, 3);
+            for (int i = 0; i < 60; ++i) {
+                const std::int64_t cx = centre(rng), cy = centre(rng);
+                const bool sliver = i % 3 == 0;
+                const std::int64_t bx = cx + off(rng), by = cy + off(rng);
+                const vtx a = make(cx, cy, rng, i % 2), b = make(bx, by, rng, i % 2),
+                          c = sliver ? make(bx + thin(rng), by - thin(rng) + 1, rng, true) : make(cx + off(rng), cy + off(rng), rng, i % 2);
+                const std::int64_t ex = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+                const std::int64_t ey = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
+                const auto got = spans_of(a, b, c, n, rect{-8, -8, 40, 40}, false);
+                ASSERT_EQ(got, spans_of(a, b, c, n, rect{-8, -8, 40, 40}, true))
+                    << "n " << n << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ") (" << c.x << ","
+                    << c.y << ")";
+                (q3d::detail::setup_fits32(static_cast<std::int32_t>(ex), static_cast<std::int32_t>(ey), n) ? narrow : wide) +=
+                    !got.empty();
+                spans += static_cast<long>(got.size());
+            }
+        }
+    }
+    std::printf("both paths: %ld drawn triangles set up in 32 bits, %ld in 64 bits, %ld span words equal\n", narrow,
+                wide, spans);
+    EXPECT_GT(narrow, 500);
+    EXPECT_GT(wide, 100);
+}
+
+TEST(RasterPlanes, SetupFits32Limits) {
+    for (int n = 4; n <= 8; ++n) {
+        const std::int32_t lim = std::int32_t(1) << (30 - n);
+        EXPECT_TRUE(q3d::detail::setup_fits32(16383, lim / 16383, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(16384, 1, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(1, 16384, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(lim / 8192 + 1, 8192, n));
+        EXPECT_TRUE(q3d::detail::setup_fits32(lim / 8192, 8192, n));
+    }
+    // 240x240 at sub_bits 4: every triangle inside the viewport fits.
+    EXPECT_TRUE(q3d::detail::setup_fits32(240 * 16, 240 * 16, 4));
 }
 
 struct no_depth_sink {

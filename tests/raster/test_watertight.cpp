@@ -20,13 +20,16 @@ struct tri {
     pt a, b, c;
 };
 
-// Draws every triangle into one counting target; returns the count grid.
-mock_target<> draw_all(const std::vector<tri>& tris, int sub_bits, rect clip, q3d::cull_mode cull) {
+// Draws every triangle into one counting target; returns the count grid. wide_setup forces the
+// 64-bit set-up for every triangle (raster_config).
+mock_target<> draw_all_path(const std::vector<tri>& tris, int sub_bits, rect clip, q3d::cull_mode cull,
+                            bool wide_setup) {
     mock_target<> m(clip);
     q3d::raster_config cfg;
     cfg.sub_bits = sub_bits;
     cfg.clip = clip;
     cfg.cull = cull;
+    cfg.wide_setup = wide_setup;
     for (const tri& t : tris) {
         const q3d::status st = q3d::rasterize_triangle(sv(t.a.x, t.a.y), sv(t.b.x, t.b.y), sv(t.c.x, t.c.y), cfg,
                                                        [&](const q3d::span<0>& s) {
@@ -34,6 +37,13 @@ mock_target<> draw_all(const std::vector<tri>& tris, int sub_bits, rect clip, q3
         });
         EXPECT_EQ(st, q3d::status::ok);
     }
+    return m;
+}
+
+// The automatic set-up's grid; the forced 64-bit set-up must give the same one.
+mock_target<> draw_all(const std::vector<tri>& tris, int sub_bits, rect clip, q3d::cull_mode cull) {
+    mock_target<> m = draw_all_path(tris, sub_bits, clip, cull, false);
+    EXPECT_EQ(draw_all_path(tris, sub_bits, clip, cull, true).count, m.count) << "the two set-up paths differ";
     return m;
 }
 

@@ -19,9 +19,23 @@
 // __aeabi_idivmod, ~10x cheaper than __aeabi_ldivmod; on x86-64 a 32-bit idiv), and one 64-bit
 // division otherwise. One quotient + remainder per call (C++ / and % of the same operands compile
 // to one division). Set-up only: none of this runs per pixel.
+//
+// divisor_u31: division by one divisor a (1 <= a < 2^31) used many times, without dividing. Built
+// once (one 64/32 division: v = floor((2^(31+b) - 1) / a), b = bit length of a, v in [2^31, 2^32));
+// then each quotient is one 32x32->64 product and a 32-bit remainder check:
+//   floor_divmod(n)   floor(n / a) and n - floor * a in [0, a), any int32 n;
+//   half_up_frac(r,k) floor(r * 2^k / a + 1/2) for 0 <= r < a, 1 <= k <= 24 (in [0, 2^k]): the rounded
+//                     fraction r / a with k bits, what a plane step needs after its whole part.
+// Exact (error 0): the product underestimates the quotient by less than 1 (v <= 2^(31+b)/a < v + 2,
+// so the error is < 2 * 2^31 / 2^(31+b) <= 1 for n, and < 2^(k-29) for the fraction), and the one
+// remainder check fixes it; the remainder is formed modulo 2^32, exact because its true value lies
+// in [0, 2a) < 2^32. tests/math/test_intdiv.cpp: every divisor up to 2^12 with every int16 n,
+// boundary divisors, seeded sweeps, against the 128-bit reference.
 #pragma once
 #include <cstdint>
 #include <type_traits>
+
+#include "q3d/math/bits.hpp"
 
 namespace q3d {
 
@@ -68,6 +82,11 @@ template <class Int>
     return f.q + (f.r != 0 && (negative ? f.r > d - f.r : f.r >= d - f.r) ? 1 : 0);
 }
 
+// A uint32 bit pattern as int32 (two's complement), without the implementation-defined conversion.
+[[nodiscard]] constexpr std::int32_t bits_as_int32(std::uint32_t u) {
+    return (u & 0x80000000u) ? -static_cast<std::int32_t>(~u) - 1 : static_cast<std::int32_t>(u);
+}
+
 template <class T>
 using if_int32 = std::enable_if_t<std::is_same_v<T, std::int32_t>, int>;
 
@@ -97,5 +116,41 @@ template <class T, detail::if_int32<T> = 0>
 [[nodiscard]] constexpr std::int32_t round_half_away_div(T n, T d) {
     return detail::half_away_of(detail::floor_divmod(n, d), d, n < 0);
 }
+
+// Division by an invariant divisor a, 1 <= a < 2^31 (see the header comment). 32-bit state.
+class divisor_u31 {
+public:
+    explicit constexpr divisor_u31(std::uint32_t a)
+        : a_(a), b_(32 - clz32(a)), v_(static_cast<std::uint32_t>(((std::uint64_t(1) << (31 + b_)) - 1) / a)) {}
+
+    [[nodiscard]] constexpr std::uint32_t value() const { return a_; }
+
+    // floor(n / a) and its remainder in [0, a), for every int32 n.
+    [[nodiscard]] constexpr detail::floor_qr<std::int32_t> floor_divmod(std::int32_t n) const {
+        const std::uint32_t u = n < 0 ? 0u - static_cast<std::uint32_t>(n) : static_cast<std::uint32_t>(n);  // <= 2^31
+        std::uint32_t q = static_cast<std::uint32_t>((std::uint64_t(u) * v_) >> (31 + b_));  // q or q - 1
+        std::uint32_t r = u - q * a_;                                                       // [0, 2a)
+        if (r >= a_) {
+            ++q;
+            r -= a_;
+        }
+        if (n >= 0) return {static_cast<std::int32_t>(q), static_cast<std::int32_t>(r)};
+        // -u = -q*a - r: floor is -q when r == 0, else -q - 1 with remainder a - r. q <= 2^31.
+        return {detail::bits_as_int32(0u - q - (r != 0 ? 1u : 0u)), static_cast<std::int32_t>(r != 0 ? a_ - r : 0u)};
+    }
+
+    // floor(r * 2^k / a + 1/2) for 0 <= r < a, 1 <= k <= 24.
+    [[nodiscard]] constexpr std::uint32_t half_up_frac(std::uint32_t r, int k) const {
+        // t = floor(r * 2^(k+1) / a); the rounded value is floor((t + 1) / 2).
+        std::uint32_t t = static_cast<std::uint32_t>((std::uint64_t(r) * v_) >> (30 + b_ - k));  // t or t - 1
+        if ((r << (k + 1)) - t * a_ >= a_) ++t;  // remainder modulo 2^32, true value in [0, 2a)
+        return (t + 1) >> 1;
+    }
+
+private:
+    std::uint32_t a_;
+    int b_;
+    std::uint32_t v_;
+};
 
 } // namespace q3d

@@ -38,6 +38,10 @@ struct raster_config {
     int sub_bits = 4;                // 4..8 subpixel bits
     rect clip;                       // pixels spans may cover (target bounds and scissor); empty: nothing drawn
     cull_mode cull = cull_mode::back;
+    // false: triangles whose bounding box allows it are set up in 32 bits (rasterize.hpp:
+    // setup_fits32), the rest in 64; true: every triangle in 64 bits. Both give identical spans; the
+    // switch exists so tests and benchmarks can run each path.
+    bool wide_setup = false;
 };
 
 [[nodiscard]] constexpr bool valid_sub_bits(int sub_bits) {

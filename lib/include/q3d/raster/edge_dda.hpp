@@ -7,12 +7,17 @@
 // A span is [x(left edge), x(right edge)): a centre exactly on a left edge is inside, on a right edge
 // outside - the left half of the top-left rule (the top half is the half-open row range, rasterize.hpp).
 //
-// init() evaluates m for a given row with 64-bit products and one 64-bit division (per triangle or band
-// start). step() moves one row down with 32-bit additions only: m grows by dx*S = dq*D + dr with
-// 0 <= dr < D, so x += dq and the remainder r (0 <= r < D) carries at most once.
+// init() splits P.x - S/2 = S*P' + p (P' = its floor in pixels, 0 <= p < S), so that
+//     x(y) = P' + floor(m' / D),  m' = dy*p + dx*(py - P.y) + D - 1,
+// which keeps the absolute position out of every product: |m'| < ex*ey + 2*ey*S with ex, ey the
+// triangle's bounding-box size in subpixels (py lies inside the triangle's rows). Wide = int32_t takes
+// 32-bit products and one 32-bit division (exact when ex*ey + 2*ey*S < 2^31: setup_fits32 in
+// rasterize.hpp guarantees it); Wide = int64_t is the same formula in 64 bits for any supported
+// triangle. Both give the same x and r. step() moves one row down with 32-bit additions only: m grows
+// by dx*S = dq*D + dr with 0 <= dr < D, so x += dq and the remainder r (0 <= r < D) carries at most once.
 // Bounds: |P|, |Q| <= (R+1)*S with 2w + N <= 30 give dy <= 2^(w+2+N) and D <= 2^(w+2+2N) <= 2^29
-// (N = 8, w = 11), so r + dr < 2^30 fits int32; x stays within the edge's x extent (|x| <= R + 2) on
-// the rows where the edge is used.
+// (N = 8, w = 11), so r + dr < 2^30 fits int32, and floor(dx / dy) is a 32-bit division; x stays
+// within the edge's x extent (|x| <= R + 2) on the rows where the edge is used.
 #pragma once
 #include <cstdint>
 
@@ -28,21 +33,23 @@ struct edge_dda {
     std::int32_t den = 1;  // D = dy * S
 
     // Edge (px, py) -> (qx, qy) with qy > py, positioned on pixel row `row`. Per-triangle cost.
-    constexpr void init(std::int64_t px, std::int64_t py, std::int64_t qx, std::int64_t qy, std::int64_t row,
+    template <class Wide>
+    constexpr void init(std::int32_t px, std::int32_t py, std::int32_t qx, std::int32_t qy, std::int32_t row,
                         int sub_bits) {
-        const std::int64_t s = std::int64_t(1) << sub_bits, half = s / 2;
-        const std::int64_t dy = qy - py, dx = qx - px, d = dy * s;
-        const std::int64_t t = row * s + half - py;
-        const std::int64_t m = dy * (px - half) + dx * t + d - 1;
-        const std::int64_t q = floor_div(m, d);
-        const std::int64_t step_q = floor_div(dx, dy);
-        x = static_cast<std::int32_t>(q);
-        r = static_cast<std::int32_t>(m - q * d);
-        dq = static_cast<std::int32_t>(step_q);
-        dr = static_cast<std::int32_t>((dx - step_q * dy) * s);
-        den = static_cast<std::int32_t>(d);
+        const std::int32_t s = std::int32_t(1) << sub_bits, half = s / 2;
+        const std::int32_t dy = qy - py, dx = qx - px, d = dy * s;
+        const std::int32_t hx = px - half;
+        const std::int32_t p = hx & (s - 1);  // hx - S * floor(hx / S)
+        const Wide t = Wide(row) * s + half - py;
+        const Wide m = Wide(dy) * p + Wide(dx) * t + (d - 1);
+        const auto qr = floor_divmod(m, Wide(d));
+        x = (hx >> sub_bits) + static_cast<std::int32_t>(qr.q);  // arithmetic shift (fixed.hpp)
+        r = static_cast<std::int32_t>(qr.r);
+        const auto step = floor_divmod(dx, dy);
+        dq = step.q;
+        dr = step.r * s;
+        den = d;
     }
-
     // One row down: 32-bit additions and one compare (per row).
     constexpr void step() {
         x += dq;

@@ -19,11 +19,13 @@
 // attribute; no per-pixel work at all (that is the span shader's).
 #pragma once
 #include <cstdint>
+#include <type_traits>
 
 #include "q3d/raster/config.hpp"
 #include "q3d/raster/edge_dda.hpp"
 #include "q3d/raster/int_math.hpp"
 #include "q3d/raster/plane.hpp"
+#include "q3d/raster/plane32.hpp"
 #include "q3d/raster/span.hpp"
 #include "q3d/status.hpp"
 
@@ -72,18 +74,33 @@ struct triangle_planes {
     }
 };
 
-template <int NV, bool Depth>
+// The 32-bit set-up is exact for a bounding box of ex x ey subpixels when ex, ey <= 16383 and
+// ex*ey <= 2^(30-N): the DDA's |m'| < ex*ey + 2*ey*S < 2^31 (edge_dda.hpp) and plane32.hpp's bounds.
+[[nodiscard]] constexpr bool setup_fits32(std::int32_t ex, std::int32_t ey, int sub_bits) {
+    return ex <= 16383 && ey <= 16383 && ex * ey <= (std::int32_t(1) << (30 - sub_bits));
+}
+
+// Depth bias: the bound of the plane error over the bounding box, rounded up (plane.hpp), so the
+// interpolated depth is never below the exact one.
+[[nodiscard]] constexpr std::int32_t depth_bias(std::int32_t ex, std::int32_t ey, int sub_bits) {
+    return (2 + ((ex >> sub_bits) + 1) + ((ey >> sub_bits) + 1)) / 2;
+}
+
+template <int NV, bool Depth, bool Narrow>
 [[nodiscard]] constexpr triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
-                                                                 const screen_vertex<NV>& c, int sub_bits,
-                                                                 std::int64_t span_x_px, std::int64_t span_y_px) {
-    const plane_frame f = make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, sub_bits);
+                                                                 const screen_vertex<NV>& c, std::int32_t area2,
+                                                                 int sub_bits, std::int32_t ex, std::int32_t ey) {
     triangle_planes<NV, Depth> t{};
-    if constexpr (Depth) {
-        // Bound of the plane error over the bounding box, rounded up (plane.hpp): keeps depth >= exact.
-        const std::int64_t z_bias = (2 + span_x_px + span_y_px) / 2;
-        t.z = make_plane(f, a.z, b.z, c.z, z_bias);
+    if constexpr (Narrow) {
+        const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
+        if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
+        for (int i = 0; i < NV; ++i) t.v[i] = make_plane32(f, a.v[i], b.v[i], c.v[i], 0);
+    } else {
+        (void)area2;
+        const plane_frame f = make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, sub_bits);
+        if constexpr (Depth) t.z = make_plane(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
+        for (int i = 0; i < NV; ++i) t.v[i] = make_plane(f, a.v[i], b.v[i], c.v[i], 0);
     }
-    for (int i = 0; i < NV; ++i) t.v[i] = make_plane(f, a.v[i], b.v[i], c.v[i], 0);
     return t;
 }
 
@@ -107,6 +124,58 @@ void emit_rows(edge_dda& left, edge_dda& right, std::int32_t y0, std::int32_t y1
     }
 }
 
+// Cull, sort, set up and draw rows [y_begin, y_stop) of a triangle whose bounding box is ex x ey
+// subpixels; Narrow: every product in 32 bits (setup_fits32 holds), else 64 bits.
+template <int NV, bool Narrow, class SpanFn>
+[[nodiscard]] status rasterize_setup(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c,
+                                     const raster_config& cfg, std::int32_t y_begin, std::int32_t y_stop,
+                                     std::int32_t ex, std::int32_t ey, SpanFn& fn) {
+    using wide = std::conditional_t<Narrow, std::int32_t, std::int64_t>;
+    const int n = cfg.sub_bits;
+    // Twice the signed area (triangle_area2), in `wide`: |products| <= ex*ey.
+    auto cross = [](const screen_vertex<NV>& p, const screen_vertex<NV>& q, const screen_vertex<NV>& r) {
+        return wide(q.x - p.x) * wide(r.y - p.y) - wide(q.y - p.y) * wide(r.x - p.x);
+    };
+    const wide area2 = cross(a, b, c);
+    if (area2 == 0) return status::ok;
+    if ((cfg.cull == cull_mode::back && area2 > 0) || (cfg.cull == cull_mode::front && area2 < 0)) return status::ok;
+
+    // Sort by y: v0 top, v2 bottom (ties in any order: the half-open row ranges handle them).
+    const screen_vertex<NV>* v0 = &a;
+    const screen_vertex<NV>* v1 = &b;
+    const screen_vertex<NV>* v2 = &c;
+    if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
+    if (v2->y < v1->y) { const auto* t = v1; v1 = v2; v2 = t; }
+    if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
+    const std::int32_t y_mid = (v1->y - (std::int32_t(1) << n) / 2 + (std::int32_t(1) << n) - 1) >> n;
+
+    constexpr bool depth = span_uses_depth_v<SpanFn>;
+    const triangle_planes<NV, depth> planes =
+        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey);
+
+    // v1 left of the long edge v0->v2 puts the long edge on the right.
+    const bool long_on_right = cross(*v0, *v1, *v2) < 0;
+
+    edge_dda long_edge, short_edge;
+    long_edge.init<wide>(v0->x, v0->y, v2->x, v2->y, y_begin, n);
+    const std::int32_t top_stop = y_mid < y_stop ? y_mid : y_stop;
+    if (y_begin < top_stop) {
+        short_edge.init<wide>(v0->x, v0->y, v1->x, v1->y, y_begin, n);
+        edge_dda& l = long_on_right ? short_edge : long_edge;
+        edge_dda& r = long_on_right ? long_edge : short_edge;
+        emit_rows(l, r, y_begin, top_stop, cfg.clip, planes, fn);
+    }
+    const std::int32_t bottom_begin = y_mid > y_begin ? y_mid : y_begin;
+    if (bottom_begin < y_stop) {
+        // The long edge is on bottom_begin already: stepped there by the top half, or started there.
+        short_edge.init<wide>(v1->x, v1->y, v2->x, v2->y, bottom_begin, n);
+        edge_dda& l = long_on_right ? short_edge : long_edge;
+        edge_dda& r = long_on_right ? long_edge : short_edge;
+        emit_rows(l, r, bottom_begin, y_stop, cfg.clip, planes, fn);
+    }
+    return status::ok;
+}
+
 } // namespace detail
 
 template <int NV, class SpanFn>
@@ -120,60 +189,23 @@ template <int NV, class SpanFn>
 
     // Reject by the bounding box first (cheap, and most triangles miss most bands): the rows whose
     // centre y*S + S/2 lies in [min y, max y) and the columns likewise, ceil((v - S/2) / S) as a shift
-    // (arithmetic, see fixed.hpp).
-    const std::int64_t s = std::int64_t(1) << n, half = s / 2;
-    auto first_at_or_after = [&](std::int64_t v) { return (v - half + s - 1) >> n; };
-    const std::int64_t min_y = detail::min64(detail::min64(a.y, b.y), c.y);
-    const std::int64_t max_y = detail::max64(detail::max64(a.y, b.y), c.y);
-    const std::int64_t y_begin = detail::max64(first_at_or_after(min_y), cfg.clip.y0);
-    const std::int64_t y_stop = detail::min64(first_at_or_after(max_y), cfg.clip.y1);
+    // (arithmetic, see fixed.hpp). Coordinates are checked above, so everything here fits int32.
+    const std::int32_t s = std::int32_t(1) << n, half = s / 2;
+    auto first_at_or_after = [&](std::int32_t v) { return (v - half + s - 1) >> n; };
+    auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    auto max3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
+    const std::int32_t min_y = min3(a.y, b.y, c.y), max_y = max3(a.y, b.y, c.y);
+    const std::int32_t y_first = first_at_or_after(min_y), y_end = first_at_or_after(max_y);
+    const std::int32_t y_begin = y_first > cfg.clip.y0 ? y_first : cfg.clip.y0;
+    const std::int32_t y_stop = y_end < cfg.clip.y1 ? y_end : cfg.clip.y1;
     if (y_begin >= y_stop) return status::ok;
-    const std::int64_t min_x = detail::min64(detail::min64(a.x, b.x), c.x);
-    const std::int64_t max_x = detail::max64(detail::max64(a.x, b.x), c.x);
+    const std::int32_t min_x = min3(a.x, b.x, c.x), max_x = max3(a.x, b.x, c.x);
     if (first_at_or_after(min_x) >= cfg.clip.x1 || first_at_or_after(max_x) <= cfg.clip.x0) return status::ok;
 
-    const std::int64_t area2 = triangle_area2(a, b, c);
-    if (area2 == 0) return status::ok;
-    if ((cfg.cull == cull_mode::back && area2 > 0) || (cfg.cull == cull_mode::front && area2 < 0)) return status::ok;
-
-    // Sort by y: v0 top, v2 bottom (ties in any order: the half-open row ranges handle them).
-    const screen_vertex<NV>* v0 = &a;
-    const screen_vertex<NV>* v1 = &b;
-    const screen_vertex<NV>* v2 = &c;
-    if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
-    if (v2->y < v1->y) { const auto* t = v1; v1 = v2; v2 = t; }
-    if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
-    const std::int64_t y_mid = first_at_or_after(v1->y);
-
-    constexpr bool depth = span_uses_depth_v<SpanFn>;
-    const detail::triangle_planes<NV, depth> planes =
-        detail::make_triangle_planes<NV, depth>(a, b, c, n, ((max_x - min_x) >> n) + 1, ((max_y - min_y) >> n) + 1);
-
-    // v1 left of the long edge v0->v2 puts the long edge on the right.
-    const std::int64_t cross = (std::int64_t(v2->x) - v0->x) * (std::int64_t(v1->y) - v0->y) -
-                               (std::int64_t(v2->y) - v0->y) * (std::int64_t(v1->x) - v0->x);
-    const bool long_on_right = cross > 0;
-
-    detail::edge_dda long_edge, short_edge;
-    long_edge.init(v0->x, v0->y, v2->x, v2->y, y_begin, n);
-    const std::int64_t top_stop = detail::min64(y_mid, y_stop);
-    if (y_begin < top_stop) {
-        short_edge.init(v0->x, v0->y, v1->x, v1->y, y_begin, n);
-        detail::edge_dda& l = long_on_right ? short_edge : long_edge;
-        detail::edge_dda& r = long_on_right ? long_edge : short_edge;
-        detail::emit_rows(l, r, static_cast<std::int32_t>(y_begin), static_cast<std::int32_t>(top_stop), cfg.clip,
-                          planes, fn);
-    }
-    const std::int64_t bottom_begin = detail::max64(y_mid, y_begin);
-    if (bottom_begin < y_stop) {
-        // The long edge is on bottom_begin already: stepped there by the top half, or started there.
-        short_edge.init(v1->x, v1->y, v2->x, v2->y, bottom_begin, n);
-        detail::edge_dda& l = long_on_right ? short_edge : long_edge;
-        detail::edge_dda& r = long_on_right ? long_edge : short_edge;
-        detail::emit_rows(l, r, static_cast<std::int32_t>(bottom_begin), static_cast<std::int32_t>(y_stop), cfg.clip,
-                          planes, fn);
-    }
-    return status::ok;
+    const std::int32_t ex = max_x - min_x, ey = max_y - min_y;
+    if (!cfg.wide_setup && detail::setup_fits32(ex, ey, n))
+        return detail::rasterize_setup<NV, true>(a, b, c, cfg, y_begin, y_stop, ex, ey, fn);
+    return detail::rasterize_setup<NV, false>(a, b, c, cfg, y_begin, y_stop, ex, ey, fn);
 }
 
 } // namespace q3d
