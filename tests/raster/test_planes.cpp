@@ -226,6 +226,47 @@ TEST(RasterPlanes, BothSetupPathsGiveIdenticalSpans) {
     EXPECT_GT(wide, 100);
 }
 
+// plane32.hpp's reciprocal set-up against plane.hpp's divisions, directly (on 64-bit hosts the
+// rasterizer itself uses the divisions): random triangles up to the setup_fits32 limit, slivers with
+// wrapping steps, extreme attribute values and biases; every field must be equal.
+TEST(RasterPlanes, ReciprocalPlanesEqualDividedPlanes) {
+    std::mt19937 rng(seed("RasterPlanes.Reciprocal"));
+    long checked = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int32_t lim = std::int32_t(1) << (30 - n);
+        for (int k = 1; k <= 14; ++k) {
+            std::uniform_int_distribution<std::int32_t> off(0, std::int32_t(1) << k), pos(-70000, 70000);
+            for (int i = 0; i < 400; ++i) {
+                const std::int32_t x0 = pos(rng), y0 = pos(rng);
+                const vtx a = make(x0 + off(rng), y0 + off(rng), rng, i % 3 == 0),
+                          b = make(x0 + off(rng), y0 + off(rng), rng, i % 3 == 1),
+                          c = make(x0 + off(rng), y0 + (i % 5 == 0 ? off(rng) % 3 : off(rng)), rng, i % 3 == 2);
+                const std::int32_t ex = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+                const std::int32_t ey = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
+                if (!q3d::detail::setup_fits32(ex, ey, n) || ex * ey > lim) continue;
+                const std::int64_t area2 = q3d::triangle_area2(a, b, c);
+                if (area2 == 0) continue;
+                const auto f32 = q3d::detail::make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y,
+                                                                 static_cast<std::int32_t>(area2), n);
+                const auto f64 = q3d::detail::make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, n);
+                for (int j = 0; j <= NV; ++j) {
+                    const std::int32_t va = j == NV ? a.z : a.v[j], vb = j == NV ? b.z : b.v[j], vc = j == NV ? c.z : c.v[j];
+                    const std::int32_t bias = j == NV ? q3d::detail::depth_bias(ex, ey, n) : 0;
+                    const q3d::detail::plane p = q3d::detail::make_plane32(f32, va, vb, vc, bias);
+                    const q3d::detail::plane q = q3d::detail::make_plane(f64, va, vb, vc, bias);
+                    ASSERT_TRUE(p.base == q.base && p.step_x == q.step_x && p.step_y == q.step_y && p.rx == q.rx &&
+                                p.ry == q.ry)
+                        << "n " << n << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ") (" << c.x << ","
+                        << c.y << ") values " << va << " " << vb << " " << vc;
+                    ++checked;
+                }
+            }
+        }
+    }
+    std::printf("reciprocal planes: %ld planes equal to the divided ones\n", checked);
+    EXPECT_GT(checked, 50000);
+}
+
 TEST(RasterPlanes, SetupFits32Limits) {
     for (int n = 4; n <= 8; ++n) {
         const std::int32_t lim = std::int32_t(1) << (30 - n);

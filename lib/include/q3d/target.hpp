@@ -8,6 +8,9 @@
 // The renderer only calls write_span/fill_span with 0 < n and [x, x + n) x {y} inside bounds(): targets
 // may rely on that and need no checks of their own. A framebuffer, a band buffer, the host simulator's
 // sinks and a panel all satisfy it; `static_assert(q3d::is_target_v<T>)` checks a new one.
+// Optional, for targets in memory: `pixel_type* direct_row(int y)` returning p with p[x] the pixel
+// (x, y) for every x inside bounds(). The span kernels then store each pixel once, in place, instead
+// of collecting a run and handing it to write_span (has_direct_rows_v; framebuffer provides it).
 #pragma once
 #include <cstdint>
 #include <type_traits>
@@ -47,6 +50,16 @@ struct is_target<T, std::void_t<typename T::pixel_type,
 
 template <class T>
 inline constexpr bool is_target_v = is_target<T>::value;
+
+template <class T, class = void>
+struct has_direct_rows : std::false_type {};
+
+template <class T>
+struct has_direct_rows<T, std::void_t<decltype(std::declval<T&>().direct_row(0))>>
+    : std::is_same<decltype(std::declval<T&>().direct_row(0)), typename T::pixel_type*> {};
+
+template <class T>
+inline constexpr bool has_direct_rows_v = has_direct_rows<T>::value;
 
 // A view over caller-owned entries holding rows [y0, y0 + height) of a frame `width` entries wide. A full
 // buffer has y0 = 0 and height = frame height; a band buffer moves y0 from band to band. It is the
@@ -90,6 +103,7 @@ public:
     using pixel_type = Format;
     using row_view<Format>::row_view;
 
+    [[nodiscard]] constexpr Format* direct_row(int y) { return this->row(y); }
     constexpr void write_span(int x, int y, int n, const Format* src) {
         Format* d = this->row(y) + x;
         for (int i = 0; i < n; ++i) d[i] = src[i];
@@ -102,5 +116,6 @@ public:
 
 static_assert(is_target_v<framebuffer<rgb565>>);
 static_assert(is_target_v<framebuffer<rgb888>>);
+static_assert(has_direct_rows_v<framebuffer<rgb565>>);
 
 } // namespace q3d

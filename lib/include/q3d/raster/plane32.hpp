@@ -13,7 +13,9 @@
 // which is all plane.hpp keeps of them (low32), so the results are bit-identical to the 64-bit set-up
 // (tests/raster/test_planes.cpp compares both on every triangle it draws). Cost per attribute: 2
 // products for the numerators, 4 floor/fraction reciprocal steps (one 32x32->64 product each), no
-// division; per triangle: the area and one divisor_u31.
+// division; per triangle: the area and one divisor_u31. Where a 64-bit division is one instruction
+// (x86-64, AArch64: reciprocal_planes is false) plane.hpp's divisions are cheaper and the rasterizer
+// uses those; the results are the same either way.
 #pragma once
 #include <cstdint>
 
@@ -21,6 +23,12 @@
 #include "q3d/raster/plane.hpp"
 
 namespace q3d::detail {
+
+#if defined(__x86_64__) || defined(__aarch64__) || defined(_M_X64) || defined(_M_ARM64)
+inline constexpr bool reciprocal_planes = false;
+#else
+inline constexpr bool reciprocal_planes = true;  // 32-bit CPUs: 64-bit division is a library call
+#endif
 
 // The triangle-wide part, as plane_frame but 32-bit, with the divisor built once.
 struct plane_frame32 {

@@ -86,12 +86,13 @@ struct triangle_planes {
     return (2 + ((ex >> sub_bits) + 1) + ((ey >> sub_bits) + 1)) / 2;
 }
 
+// Narrow: setup_fits32 holds, so plane32.hpp's reciprocal set-up is exact (used where it is the cheaper).
 template <int NV, bool Depth, bool Narrow>
 [[nodiscard]] constexpr triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
                                                                  const screen_vertex<NV>& c, std::int32_t area2,
                                                                  int sub_bits, std::int32_t ex, std::int32_t ey) {
     triangle_planes<NV, Depth> t{};
-    if constexpr (Narrow) {
+    if constexpr (Narrow && reciprocal_planes) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
         for (int i = 0; i < NV; ++i) t.v[i] = make_plane32(f, a.v[i], b.v[i], c.v[i], 0);

@@ -1,10 +1,10 @@
 // q3d/shade/flat.hpp - flat shading: the lighting formula once per triangle.
 //
-// flat_triangle is the triangle hook (geometry/pipeline.hpp) of flat shading: it transforms the
-// triangle's three positions to view space (64-bit), takes the face normal (p1 - p0) x (p2 - p0)
-// (CCW front faces point towards the viewer), normalises it and evaluates light_at at the centroid,
-// then sets the flat_shader's colour. A degenerate face gets normal_default. Per triangle; the spans
-// are plain fills (gouraud.hpp: flat_shader).
+// flat_triangle is the triangle hook (geometry/pipeline.hpp) of flat shading. The flat_shader's colour
+// is face_intensity: the triangle's three positions in view space (64-bit), the face normal
+// (p1 - p0) x (p2 - p0) (CCW front faces point towards the viewer), normalised, light_at at the
+// centroid - evaluated only for triangles that reach a pixel. A degenerate face gets
+// normal_default. Per drawn triangle; the spans are plain fills (gouraud.hpp: flat_shader).
 #pragma once
 #include <cstdint>
 
@@ -54,7 +54,9 @@ template <unsigned Features, int MaxLights, class Spec>
     return light_at<Features>(lt, spec, un, p);
 }
 
-// Triangle hook: sets the flat colour for the triangle about to be drawn.
+// Triangle hook: names the triangle about to be drawn; the shader computes its colour at the
+// triangle's first span (flat_shader::defer_color), so back faces and triangles that cover no pixel
+// centre skip the lighting. The colour is the same as computing it here: a function of the triangle.
 template <unsigned Features, int MaxLights, class Target, class Depth, class Spec = specular_table>
 struct flat_triangle {
     const mesh* m;
@@ -63,10 +65,15 @@ struct flat_triangle {
     const Spec* spec;
     flat_shader<Target, Depth>* shader;
 
+    using pixel_type = typename Target::pixel_type;
+    static pixel_type color_of(const void* self, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+        const auto& t = *static_cast<const flat_triangle*>(self);
+        return pack<pixel_type>(face_intensity<Features>(*t.m, *t.st, *t.lt, *t.spec, i0, i1, i2));
+    }
+
     template <int NV>
     bool operator()(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const clip_vertex<NV>*) const {
-        using px = typename Target::pixel_type;
-        shader->set_color(pack<px>(face_intensity<Features>(*m, *st, *lt, *spec, i0, i1, i2)));
+        shader->defer_color(&color_of, this, i0, i1, i2);
         return true;
     }
 };

@@ -4,7 +4,8 @@
 // rasterizer carries them with 16 more fraction bits: 8.23) and rounds each pixel's channels to
 // nearest. There is no lighting code here at all: a TU that uses only this header's shaders links no
 // normalisation and no pow (tests/shade checks the symbols; see docs/shading.md).
-// flat_shader fills spans with the colour set per triangle by flat_triangle (flat.hpp).
+// flat_shader fills spans with the colour set per triangle by flat_triangle (flat.hpp); with depth,
+// the passing pixels (stored in place on a target with direct rows, else as fill_span runs).
 // Per pixel: 3 adds, 3 shifts, a pack, optionally the depth test. 32-bit only. Intensities cannot wrap:
 // a varying at a covered pixel lies between the vertex values (raster/plane.hpp) up to 0.25 units,
 // and the conversion clamps to 0..255 anyway.
@@ -22,6 +23,7 @@ class gouraud_shader {
 
 public:
     using pixel_type = typename Target::pixel_type;
+    static constexpr bool uses_depth = has_depth<Depth>;
     explicit constexpr gouraud_shader(Target& t, Depth* d = nullptr) : target_(&t), depth_(d) {}
 
     template <int NV>
@@ -56,32 +58,68 @@ class flat_shader {
 
 public:
     using pixel_type = typename Target::pixel_type;
+    static constexpr bool uses_depth = has_depth<Depth>;
+    // Computes the colour of triangle (i0, i1, i2); ctx is what defer_color was given.
+    using color_fn = pixel_type (*)(const void* ctx, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2);
+
     explicit constexpr flat_shader(Target& t, Depth* d = nullptr) : target_(&t), depth_(d) {}
-    constexpr void set_color(pixel_type c) { color_ = c; }
+    constexpr void set_color(pixel_type c) {
+        color_ = c;
+        pending_ = false;
+    }
+    // The colour of the next spans comes from fn(ctx, i0, i1, i2), evaluated at the first span that
+    // reaches the shader: a triangle that is culled or covers no pixel centre never pays for it.
+    constexpr void defer_color(color_fn fn, const void* ctx, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+        fn_ = fn;
+        ctx_ = ctx;
+        tri_[0] = i0;
+        tri_[1] = i1;
+        tri_[2] = i2;
+        pending_ = true;
+    }
 
     template <int NV>
     void operator()(const span<NV>& s) const {
+        if (pending_) {
+            color_ = fn_(ctx_, tri_[0], tri_[1], tri_[2]);
+            pending_ = false;
+        }
         if constexpr (!has_depth<Depth>) {
             target_->fill_span(s.x0, s.y, s.x1 - s.x0, color_);
-        } else {
+        } else if constexpr (has_direct_rows_v<Target>) {
             depth_cursor<Depth> z(depth_, s);
-            int run = s.x1;  // start of the current passing run; s.x1: none
-            for (int x = s.x0; x < s.x1; ++x) {
-                if (z.pass(x)) {
-                    if (run == s.x1) run = x;
-                } else if (run != s.x1) {
-                    target_->fill_span(run, s.y, x - run, color_);
-                    run = s.x1;
-                }
-            }
-            if (run != s.x1) target_->fill_span(run, s.y, s.x1 - run, color_);
+            pixel_type* row = target_->direct_row(s.y);
+            for (int x = s.x0; x < s.x1; ++x)
+                if (z.pass(x)) row[x] = color_;
+        } else {
+            fill_passing(s);
         }
     }
 
 private:
+    // The passing pixels as fill_span runs (targets without direct rows).
+    template <int NV>
+    void fill_passing(const span<NV>& s) const {
+        depth_cursor<Depth> z(depth_, s);
+        int run = s.x1;  // start of the current passing run; s.x1: none
+        for (int x = s.x0; x < s.x1; ++x) {
+            if (z.pass(x)) {
+                if (run == s.x1) run = x;
+            } else if (run != s.x1) {
+                target_->fill_span(run, s.y, x - run, color_);
+                run = s.x1;
+            }
+        }
+        if (run != s.x1) target_->fill_span(run, s.y, s.x1 - run, color_);
+    }
+
     Target* target_;
     Depth* depth_;
-    pixel_type color_{};
+    mutable pixel_type color_{};
+    mutable bool pending_ = false;
+    color_fn fn_ = nullptr;
+    const void* ctx_ = nullptr;
+    std::uint32_t tri_[3] = {0, 0, 0};
 };
 
 } // namespace q3d::shade

@@ -2,9 +2,13 @@
 //
 // Depth is a template choice (q3d/depth.hpp): with no_depth the test is `true` at compile time and
 // vanishes; with depth_buffer it is solid_shader's rule (pass when z >> 16 < stored, strictly; the
-// passing value is stored). Pixels go out through run_writer, which collects consecutive pixels of a
-// row in a small stack buffer and hands each run to the target with one write_span (targets only ever
-// see 0 < n and pixels inside the span, so inside their bounds). Per pixel: 32-bit ops only.
+// passing value is stored). Pixels go out through run_writer: into a target with direct rows
+// (target.hpp: a framebuffer or band) each pixel is stored once, in place; any other target gets
+// consecutive pixels of a row collected in a small stack buffer and each run handed over with one
+// write_span (targets only ever see 0 < n and pixels inside the span, so inside their bounds).
+// `has_depth<Depth>` is what every kernel declares as `uses_depth` (raster/span.hpp), so the
+// rasterizer sets up no depth plane for a kernel drawing without a depth buffer. Per pixel: 32-bit
+// ops only.
 #pragma once
 #include <cstdint>
 #include <type_traits>
@@ -48,8 +52,24 @@ private:
     std::uint16_t* row_ = nullptr;
 };
 
-template <class Target>
+// Pixels of one row: stored in place where the target has direct rows, else batched into write_span.
+template <class Target, bool Direct = has_direct_rows_v<Target>>
 class run_writer {
+public:
+    using pixel_type = typename Target::pixel_type;
+    constexpr run_writer(Target& t, int y) : row_(t.direct_row(y)) {}
+    run_writer(const run_writer&) = delete;
+    run_writer& operator=(const run_writer&) = delete;
+
+    constexpr void put(int x, pixel_type p) { row_[x] = p; }
+    constexpr void flush() {}
+
+private:
+    pixel_type* row_;
+};
+
+template <class Target>
+class run_writer<Target, false> {
 public:
     using pixel_type = typename Target::pixel_type;
     constexpr run_writer(Target& t, int y) : t_(&t), y_(y) {}
