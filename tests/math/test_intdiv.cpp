@@ -176,3 +176,21 @@ TEST(DivisorU31, SeededSweep) {
         ASSERT_EQ(frac_mismatches(dv, r, k), 0) << r << " << " << k << " / " << a << " seed " << seed;
     }
 }
+
+// The Thumb-1 long multiply (16-bit halves) against the 64-bit product.
+TEST(DivisorU31, ProductFromHalves) {
+    const std::uint32_t edges[] = {0u, 1u, 2u, 0xFFFFu, 0x10000u, 0x10001u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu,
+                                   0xFFFF0000u, 0x0000FFFFu, 0xDEADBEEFu};
+    int bad = 0;
+    auto check = [&](std::uint32_t x, std::uint32_t y) {
+        const auto w = detail::mul_32x32_halves(x, y);
+        const std::uint64_t p = std::uint64_t(x) * y;
+        bad += (w.hi != static_cast<std::uint32_t>(p >> 32)) + (w.lo != static_cast<std::uint32_t>(p));
+    };
+    for (std::uint32_t x : edges)
+        for (std::uint32_t y : edges) check(x, y);
+    const std::uint64_t seed = q3d_test::sweep_seed("DivisorU31.ProductFromHalves");
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 1000000; ++i) check(static_cast<std::uint32_t>(rng()), static_cast<std::uint32_t>(rng() >> 17));
+    EXPECT_EQ(bad, 0) << "seed " << seed;
+}

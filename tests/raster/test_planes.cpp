@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "q3d/raster/rasterize.hpp"
+#include "q3d/shade/draw.hpp"
 #include "raster_support.hpp"
 
 using namespace raster_test;
@@ -288,6 +289,22 @@ struct no_depth_sink {
         nonzero += sp.z != 0 || sp.dz != 0;
     }
 };
+
+// Every shading kernel declares uses_depth from its depth type: no depth plane without a depth buffer.
+template <template <class, class> class K>
+constexpr bool honest = !q3d::span_uses_depth_v<K<q3d::framebuffer<q3d::rgb565>, q3d::no_depth>> &&
+                        q3d::span_uses_depth_v<K<q3d::framebuffer<q3d::rgb565>, q3d::depth_buffer>>;
+template <class T, class D>
+using phong_k = q3d::shade::phong_shader<T, D, 0>;
+template <class T, class D>
+using combined_k = q3d::shade::combined_shader<T, D, 0>;
+template <class T, class D>
+using adaptive_k = q3d::shade::adaptive_shader<T, D, 0>;
+template <class T, class D>
+using gouraud_k = q3d::shade::gouraud_shader<T, D>;
+template <class T, class D>
+using flat_k = q3d::shade::flat_shader<T, D>;
+static_assert(honest<gouraud_k> && honest<flat_k> && honest<phong_k> && honest<combined_k> && honest<adaptive_k>);
 
 TEST(RasterPlanes, ShadersWithoutDepthGetNoDepthPlane) {
     static_assert(!q3d::span_uses_depth_v<no_depth_sink&>);

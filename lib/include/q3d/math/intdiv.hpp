@@ -82,6 +82,27 @@ template <class Int>
     return f.q + (f.r != 0 && (negative ? f.r > d - f.r : f.r >= d - f.r) ? 1 : 0);
 }
 
+// The 64-bit product x * y as two 32-bit words, from 32-bit operations only where the CPU has no
+// 32x32->64 multiply (Cortex-M0: four 16x16 products, no library call); one multiply on 64-bit CPUs.
+struct u64_words {
+    std::uint32_t hi, lo;
+};
+// From four 16x16->32 products (tested against the 64-bit product on every host).
+[[nodiscard]] constexpr u64_words mul_32x32_halves(std::uint32_t x, std::uint32_t y) {
+    const std::uint32_t xl = x & 0xFFFFu, xh = x >> 16, yl = y & 0xFFFFu, yh = y >> 16;
+    const std::uint32_t lh = xl * yh, hl = xh * yl;
+    const std::uint32_t mid = ((xl * yl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);  // < 3 * 2^16
+    return {xh * yh + (lh >> 16) + (hl >> 16) + (mid >> 16), x * y};
+}
+[[nodiscard]] constexpr u64_words mul_32x32(std::uint32_t x, std::uint32_t y) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    return mul_32x32_halves(x, y);  // Thumb-1: no long multiply
+#else
+    const std::uint64_t p = std::uint64_t(x) * y;
+    return {static_cast<std::uint32_t>(p >> 32), static_cast<std::uint32_t>(p)};
+#endif
+}
+
 // A uint32 bit pattern as int32 (two's complement), without the implementation-defined conversion.
 [[nodiscard]] constexpr std::int32_t bits_as_int32(std::uint32_t u) {
     return (u & 0x80000000u) ? -static_cast<std::int32_t>(~u) - 1 : static_cast<std::int32_t>(u);
@@ -128,7 +149,7 @@ public:
     // floor(n / a) and its remainder in [0, a), for every int32 n.
     [[nodiscard]] constexpr detail::floor_qr<std::int32_t> floor_divmod(std::int32_t n) const {
         const std::uint32_t u = n < 0 ? 0u - static_cast<std::uint32_t>(n) : static_cast<std::uint32_t>(n);  // <= 2^31
-        std::uint32_t q = static_cast<std::uint32_t>((std::uint64_t(u) * v_) >> (31 + b_));  // q or q - 1
+        std::uint32_t q = detail::mul_32x32(u, v_).hi >> (b_ - 1);  // (u * v) >> (31 + b): q or q - 1
         std::uint32_t r = u - q * a_;                                                       // [0, 2a)
         if (r >= a_) {
             ++q;
@@ -142,7 +163,9 @@ public:
     // floor(r * 2^k / a + 1/2) for 0 <= r < a, 1 <= k <= 24.
     [[nodiscard]] constexpr std::uint32_t half_up_frac(std::uint32_t r, int k) const {
         // t = floor(r * 2^(k+1) / a); the rounded value is floor((t + 1) / 2).
-        std::uint32_t t = static_cast<std::uint32_t>((std::uint64_t(r) * v_) >> (30 + b_ - k));  // t or t - 1
+        const detail::u64_words p = detail::mul_32x32(r, v_);
+        const int sh = 30 + b_ - k;  // 7..60
+        std::uint32_t t = sh >= 32 ? p.hi >> (sh - 32) : (p.hi << (32 - sh)) | (p.lo >> sh);  // t or t - 1
         if ((r << (k + 1)) - t * a_ >= a_) ++t;  // remainder modulo 2^32, true value in [0, 2a)
         return (t + 1) >> 1;
     }

@@ -139,6 +139,7 @@ inline void triangle_weights(const lighting<MaxLights>& lt, adaptive_state& st) 
 template <class Target, class Depth, unsigned Features, int MaxLights = default_max_lights>
 class adaptive_shader {
 public:
+    static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     using kernel = combined_shader<Target, Depth, Features, MaxLights>;
     // budget_q8: LSB << 8; k_max: the longest segments allowed (0..max_segment_k).
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,

@@ -64,6 +64,7 @@ class combined_shader {
 
 public:
     using pixel_type = typename Target::pixel_type;
+    static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr combined_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec, int k)
         : target_(&t), depth_(d), lt_(&lt), spec_(&spec) {
         set_k(k);

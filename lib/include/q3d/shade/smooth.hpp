@@ -43,6 +43,7 @@ class phong_shader {
 
 public:
     using pixel_type = typename Target::pixel_type;
+    static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr phong_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec)
         : target_(&t), depth_(d), lt_(&lt), spec_(&spec) {}
 
