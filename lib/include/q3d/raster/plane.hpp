@@ -1,6 +1,7 @@
 // q3d/raster/plane.hpp - one attribute (depth or a varying) as a plane over the triangle.
 //
-// Setup (per triangle, 64-bit): with e1 = b - a, e2 = c - a (subpixels), dA1 = A_b - A_a, dA2 = A_c - A_a,
+// Setup (per triangle, 64-bit; plane32.hpp computes the same values in 32 bits for triangles that
+// fit setup_fits32): with e1 = b - a, e2 = c - a (subpixels), dA1 = A_b - A_a, dA2 = A_c - A_a,
 // area2 = e1.x*e2.y - e1.y*e2.x != 0, the plane's gradient per subpixel is
 //     gx = (dA1*e2.y - dA2*e1.y) / area2,   gy = (dA2*e1.x - dA1*e2.x) / area2.
 // Stored as 16-fraction-bit values per *pixel*, rounded to nearest and wrapped modulo 2^32:
