@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "q3d/raster/rasterize.hpp"
+#include "q3d/shade/draw.hpp"
 #include "raster_support.hpp"
 
 using namespace raster_test;
@@ -37,12 +39,14 @@ struct worst {
     double var_err = 0, var_ratio = 0, z_below = 0, z_above = 0, z_ratio = 0;
 };
 
-// Rasterizes abc into `clip` and checks the first and last pixel of every span.
+// Rasterizes abc into `clip` and checks the first and last pixel of every span, on both set-up paths.
 void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, worst& w) {
+    for (bool wide : {false, true}) {
     q3d::raster_config cfg;
     cfg.sub_bits = n;
     cfg.clip = clip;
     cfg.cull = q3d::cull_mode::none;
+    cfg.wide_setup = wide;
     const double s = double(1 << n);
     const plane_d pz = exact_plane(a, b, c, a.z, b.z, c.z);
     plane_d pv[NV];
@@ -76,6 +80,7 @@ void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, 
         }
     });
     EXPECT_EQ(st, q3d::status::ok);
+    }
 }
 
 vtx make(std::int64_t x, std::int64_t y, std::mt19937& rng, bool extremes) {
@@ -171,6 +176,111 @@ TEST(RasterPlanes, DepthAtTheNearPlaneNeverWraps) {
     }
 }
 
+// Every span field, for comparing the two set-up paths bit for bit.
+std::vector<std::int64_t> spans_of(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, bool wide) {
+    q3d::raster_config cfg;
+    cfg.sub_bits = n;
+    cfg.clip = clip;
+    cfg.cull = q3d::cull_mode::none;
+    cfg.wide_setup = wide;
+    std::vector<std::int64_t> out;
+    const q3d::status st = q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) {
+        out.insert(out.end(), {sp.y, sp.x0, sp.x1, sp.z, sp.dz});
+        for (int i = 0; i < NV; ++i) out.insert(out.end(), {sp.v[i], sp.dv[i]});
+    });
+    EXPECT_EQ(st, q3d::status::ok);
+    return out;
+}
+
+// The 32-bit set-up (plane32.hpp, edge_dda<int32_t>) against the 64-bit one: identical spans for
+// random triangles of every size around the setup_fits32 limit, thin ones with wrapping steps and
+// full-range attributes; both paths must actually be taken.
+TEST(RasterPlanes, BothSetupPathsGiveIdenticalSpans) {
+    std::mt19937 rng(seed("RasterPlanes.BothPaths"));
+    long narrow = 0, wide = 0, spans = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t s = std::int64_t(1) << n;
+        for (int k = 0; k <= 14; ++k) {
+            std::uniform_int_distribution<std::int64_t> off(-(std::int64_t(1) << k), std::int64_t(1) << k),
+                centre(-10 * s, 40 * s), thin(0, 3);
+            for (int i = 0; i < 60; ++i) {
+                const std::int64_t cx = centre(rng), cy = centre(rng);
+                const bool sliver = i % 3 == 0;
+                const std::int64_t bx = cx + off(rng), by = cy + off(rng);
+                const vtx a = make(cx, cy, rng, i % 2), b = make(bx, by, rng, i % 2),
+                          c = sliver ? make(bx + thin(rng), by - thin(rng) + 1, rng, true) : make(cx + off(rng), cy + off(rng), rng, i % 2);
+                const std::int64_t ex = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+                const std::int64_t ey = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
+                const auto got = spans_of(a, b, c, n, rect{-8, -8, 40, 40}, false);
+                ASSERT_EQ(got, spans_of(a, b, c, n, rect{-8, -8, 40, 40}, true))
+                    << "n " << n << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ") (" << c.x << ","
+                    << c.y << ")";
+                (q3d::detail::setup_fits32(static_cast<std::int32_t>(ex), static_cast<std::int32_t>(ey), n) ? narrow : wide) +=
+                    !got.empty();
+                spans += static_cast<long>(got.size());
+            }
+        }
+    }
+    std::printf("both paths: %ld drawn triangles set up in 32 bits, %ld in 64 bits, %ld span words equal\n", narrow,
+                wide, spans);
+    EXPECT_GT(narrow, 500);
+    EXPECT_GT(wide, 100);
+}
+
+// plane32.hpp's reciprocal set-up against plane.hpp's divisions, directly (on 64-bit hosts the
+// rasterizer itself uses the divisions): random triangles up to the setup_fits32 limit, slivers with
+// wrapping steps, extreme attribute values and biases; every field must be equal.
+TEST(RasterPlanes, ReciprocalPlanesEqualDividedPlanes) {
+    std::mt19937 rng(seed("RasterPlanes.Reciprocal"));
+    long checked = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int32_t lim = std::int32_t(1) << (30 - n);
+        for (int k = 1; k <= 14; ++k) {
+            std::uniform_int_distribution<std::int32_t> off(0, std::int32_t(1) << k), pos(-70000, 70000);
+            for (int i = 0; i < 400; ++i) {
+                const std::int32_t x0 = pos(rng), y0 = pos(rng);
+                const vtx a = make(x0 + off(rng), y0 + off(rng), rng, i % 3 == 0),
+                          b = make(x0 + off(rng), y0 + off(rng), rng, i % 3 == 1),
+                          c = make(x0 + off(rng), y0 + (i % 5 == 0 ? off(rng) % 3 : off(rng)), rng, i % 3 == 2);
+                const std::int32_t ex = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+                const std::int32_t ey = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
+                if (!q3d::detail::setup_fits32(ex, ey, n) || ex * ey > lim) continue;
+                const std::int64_t area2 = q3d::triangle_area2(a, b, c);
+                if (area2 == 0) continue;
+                const auto f32 = q3d::detail::make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y,
+                                                                 static_cast<std::int32_t>(area2), n);
+                const auto f64 = q3d::detail::make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, n);
+                for (int j = 0; j <= NV; ++j) {
+                    const std::int32_t va = j == NV ? a.z : a.v[j], vb = j == NV ? b.z : b.v[j], vc = j == NV ? c.z : c.v[j];
+                    const std::int32_t bias = j == NV ? q3d::detail::depth_bias(ex, ey, n) : 0;
+                    const q3d::detail::plane p = q3d::detail::make_plane32(f32, va, vb, vc, bias);
+                    const q3d::detail::plane q = q3d::detail::make_plane(f64, va, vb, vc, bias);
+                    ASSERT_TRUE(p.base == q.base && p.step_x == q.step_x && p.step_y == q.step_y && p.rx == q.rx &&
+                                p.ry == q.ry)
+                        << "n " << n << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ") (" << c.x << ","
+                        << c.y << ") values " << va << " " << vb << " " << vc;
+                    ++checked;
+                }
+            }
+        }
+    }
+    std::printf("reciprocal planes: %ld planes equal to the divided ones\n", checked);
+    EXPECT_GT(checked, 50000);
+}
+
+TEST(RasterPlanes, SetupFits32Limits) {
+    for (int n = 4; n <= 8; ++n) {
+        const std::int32_t lim = std::int32_t(1) << (30 - n);
+        EXPECT_TRUE(q3d::detail::setup_fits32(16383, lim / 16383, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(16384, 1, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(1, 16384, n));
+        EXPECT_FALSE(q3d::detail::setup_fits32(lim / 8192 + 1, 8192, n));
+        EXPECT_TRUE(q3d::detail::setup_fits32(lim / 8192, 8192, n));
+    }
+    // 240x240 at sub_bits 4: every triangle inside the viewport fits.
+    EXPECT_TRUE(q3d::detail::setup_fits32(240 * 16, 240 * 16, 4));
+}
+
 struct no_depth_sink {
     static constexpr bool uses_depth = false;
     long nonzero = 0, spans = 0;
@@ -179,6 +289,22 @@ struct no_depth_sink {
         nonzero += sp.z != 0 || sp.dz != 0;
     }
 };
+
+// Every shading kernel declares uses_depth from its depth type: no depth plane without a depth buffer.
+template <template <class, class> class K>
+constexpr bool honest = !q3d::span_uses_depth_v<K<q3d::framebuffer<q3d::rgb565>, q3d::no_depth>> &&
+                        q3d::span_uses_depth_v<K<q3d::framebuffer<q3d::rgb565>, q3d::depth_buffer>>;
+template <class T, class D>
+using phong_k = q3d::shade::phong_shader<T, D, 0>;
+template <class T, class D>
+using combined_k = q3d::shade::combined_shader<T, D, 0>;
+template <class T, class D>
+using adaptive_k = q3d::shade::adaptive_shader<T, D, 0>;
+template <class T, class D>
+using gouraud_k = q3d::shade::gouraud_shader<T, D>;
+template <class T, class D>
+using flat_k = q3d::shade::flat_shader<T, D>;
+static_assert(honest<gouraud_k> && honest<flat_k> && honest<phong_k> && honest<combined_k> && honest<adaptive_k>);
 
 TEST(RasterPlanes, ShadersWithoutDepthGetNoDepthPlane) {
     static_assert(!q3d::span_uses_depth_v<no_depth_sink&>);
