@@ -10,7 +10,7 @@ function(q3d_test name)
 endfunction()
 
 # Each area owns its folder and its CMakeLists.txt.
-foreach(area math geometry raster shade sim panel build)
+foreach(area math geometry raster shade sim panel build scene)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
