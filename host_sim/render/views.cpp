@@ -6,6 +6,7 @@
 
 #include "q3d/depth.hpp"
 #include "q3d/shade/draw.hpp"
+#include "q3d/shade/select.hpp"
 #include "q3d/shade/writer.hpp"
 
 namespace q3d::sim {
@@ -53,6 +54,15 @@ bool ok_or(status st, const char* what, std::string& err) {
     return false;
 }
 
+// The flat kernel for views that show coverage or depth only; it must still hold the features the
+// scene's lighting needs (shade/draw_checks.hpp), so pick them once per draw.
+template <class Target>
+status coverage_draw(const scene_setup& s, Target& t, depth_buffer& depth) {
+    return shade::with_features(s.lt.features, [&](auto f) {
+        return shade::draw_flat<decltype(f)::value>(s.mesh, s.st, s.cfg, s.lt, s.spec, t, &depth);
+    });
+}
+
 } // namespace
 
 image_rgb gray_to_rgb(const image_gray& g) {
@@ -66,7 +76,7 @@ bool render_overdraw_view(const scene_setup& s, image_gray& out, std::string& er
     std::vector<std::uint16_t> z(out.pixels.size(), 0xFFFF);
     depth_buffer depth(z.data(), out.width, out.height);
     count_target t{&out};
-    return ok_or(shade::draw_flat<0>(s.mesh, s.st, s.cfg, s.lt, s.spec, t, &depth), "overdraw view", err);
+    return ok_or(coverage_draw(s, t, depth), "overdraw view", err);
 }
 
 bool render_depth_view(const scene_setup& s, image_gray& out, std::string& err) {
@@ -75,7 +85,7 @@ bool render_depth_view(const scene_setup& s, image_gray& out, std::string& err) 
     depth_buffer depth(z.data(), w, h);
     std::vector<gray8> px(z.size());
     framebuffer<gray8> fb(px.data(), w, h);
-    if (!ok_or(shade::draw_flat<0>(s.mesh, s.st, s.cfg, s.lt, s.spec, fb, &depth), "depth view", err)) return false;
+    if (!ok_or(coverage_draw(s, fb, depth), "depth view", err)) return false;
     out = image_gray(w, h, 0);
     for (std::size_t i = 0; i < z.size(); ++i)
         out.pixels[i] = z[i] == 0xFFFF ? 0 : static_cast<std::uint8_t>(255 - (z[i] >> 8) + (z[i] >> 8 == 255 ? 1 : 0));

@@ -5,8 +5,9 @@
 //
 // Features are the feature_* bits (light.hpp) the kernel is compiled for; use lighting.features, at
 // compile time when the scene is fixed, or through with_features() (select.hpp) once per draw. A
-// feature bit set that the lighting does not need only costs time; one missing gives wrong light
-// (point lights ignored, the viewer taken at infinity), never undefined behaviour.
+// feature bit set that the lighting does not need only costs time; one missing is status::unsupported.
+// Every draw first runs check_draw (draw_checks.hpp): its clip is cfg.raster.clip (rect{}: the whole
+// target) intersected with the target's and the depth buffer's bounds, so no draw writes outside them.
 // depth: nullptr with Depth = no_depth, else a depth_buffer covering the target's rows.
 // cache: optional, mesh.vertex_count entries of clip_vertex<NV> (pipeline.hpp), NV as the mode needs:
 //   flat 0, gouraud 3, smooth modes smooth_varyings<Features> (3 or 6).
@@ -20,6 +21,7 @@
 #include "q3d/geometry/pipeline.hpp"
 #include "q3d/shade/adaptive_shader.hpp"
 #include "q3d/shade/combined.hpp"
+#include "q3d/shade/draw_checks.hpp"
 #include "q3d/shade/flat.hpp"
 #include "q3d/shade/gouraud.hpp"
 #include "q3d/shade/smooth.hpp"
@@ -31,17 +33,21 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
 [[nodiscard]] status draw_flat(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
                                clip_vertex<0>* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     flat_shader<Target, Depth> shader(target, depth);
     flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader};
-    return draw_indexed<0>(m, cfg, position_vertex{&m, &st}, tri, shader, cache);
+    return draw_indexed<0>(m, c, position_vertex{&m, &st}, tri, shader, cache);
 }
 
 template <unsigned Features, class Target, class Depth, int MaxLights, class Spec>
 [[nodiscard]] status draw_gouraud(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                   const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
                                   clip_vertex<gouraud_varyings>* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     gouraud_shader<Target, Depth> shader(target, depth);
-    return draw_indexed<gouraud_varyings>(m, cfg, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec},
+    return draw_indexed<gouraud_varyings>(m, c, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec},
                                           accept_all{}, shader, cache);
 }
 
@@ -49,8 +55,10 @@ template <unsigned Features, class Target, class Depth, int MaxLights>
 [[nodiscard]] status draw_phong(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                 const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                 Depth* depth, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
-    return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
+    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
                                                    cache);
 }
 
@@ -59,8 +67,10 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 [[nodiscard]] status draw_combined(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, int k, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
-    return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
+    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
                                                    cache);
 }
 
@@ -70,10 +80,12 @@ template <unsigned Features, class Target, class Depth, int MaxLights>
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
                                    clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     adaptive_state state{};
     adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, state, budget_q8, k_max);
     adaptive_triangle<Features> tri{&state};
-    return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, tri, shader, cache);
+    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, tri, shader, cache);
 }
 
 } // namespace q3d::shade

@@ -19,6 +19,11 @@
 
 namespace q3d::shade {
 
+// Fraction bits of the view-space position varyings (vertex.hpp). The draw's shade_transform holds
+// the value a scene uses; lighting's copy records what prepare() converted point lights with, and
+// every draw checks that they agree (draw_checks.hpp).
+inline constexpr int default_position_frac_bits = 12;
+
 struct light_term {
     vec3_n l{};               // directional: unit vector towards the light
     vec3_n h{};               // directional with a viewer at infinity: the unit half vector
@@ -35,7 +40,7 @@ struct lighting {
     int dir_count = 0, point_count = 0;
     int shininess = 1;
     bool local_viewer = false;
-    int position_frac_bits = 12;
+    int position_frac_bits = default_position_frac_bits;
     unsigned features = 0;   // feature_* bits this lighting needs (light.hpp)
     // Sums over lights of the largest channel product (8.8), for the adaptive-k error bound.
     std::uint32_t kd_max_sum = 0, ks_max_sum = 0;

@@ -32,11 +32,11 @@ inline constexpr int gouraud_varyings = 3;
 struct shade_transform {
     draw_transform xf;      // model_view and mvp, from make_transform (geometry/transform.hpp)
     mat3 normal_matrix;     // raw mesh normal -> view-space direction (any scale)
-    int position_frac_bits = 12;
+    int position_frac_bits = default_position_frac_bits;
 };
 
 // shade_transform for a rigid or uniformly scaled model: normal_matrix = linear part of model_view.
-[[nodiscard]] constexpr shade_transform rigid_shade_transform(const draw_transform& xf, int position_frac_bits = 12) {
+[[nodiscard]] constexpr shade_transform rigid_shade_transform(const draw_transform& xf, int position_frac_bits = default_position_frac_bits) {
     return {xf, linear_part(xf.model_view), position_frac_bits};
 }
 

@@ -1,0 +1,48 @@
+// examples/hello.cpp - the shortest complete q3d program: a lit, turned cube into a 240x240 RGB565
+// framebuffer, then its pixel count and CRC (and, with a file name, the image as a binary PPM).
+#include <cstdint>
+#include <cstdio>
+
+#include "q3d/meshes/cube.hpp"
+#include "q3d/scene.hpp"
+
+static q3d::rgb565 pixels[240 * 240];
+static std::uint16_t depth[240 * 240];
+
+static void report(const char* ppm_path);
+
+int main(int argc, char** argv) {
+    q3d::framebuffer<q3d::rgb565> image(pixels, 240, 240);
+    q3d::depth_buffer z(depth, 240, 240);
+    z.clear();
+    q3d::scene<> sc;
+    sc.model = q3d::meshes::cube();
+    sc.yaw = q3d::degrees(-30);
+    sc.pitch = q3d::degrees(20);
+    if (q3d::prepare(sc, 240, 240) != q3d::status::ok || q3d::draw(sc, image, &z) != q3d::status::ok) return 1;
+    report(argc > 1 ? argv[1] : nullptr);
+    return 0;
+}
+
+// Not part of the hello: a CRC-32 (IEEE) of the little-endian pixels, and the optional PPM.
+static void report(const char* ppm_path) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    int lit = 0;
+    for (q3d::rgb565 p : pixels) {
+        lit += p.v != 0;
+        for (std::uint8_t byte : {std::uint8_t(p.v & 0xFF), std::uint8_t(p.v >> 8)}) {
+            crc ^= byte;
+            for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+        }
+    }
+    std::printf("hello: %d of %d pixels lit, crc32 %08x\n", lit, 240 * 240, static_cast<unsigned>(~crc));
+    if (ppm_path == nullptr) return;
+    std::FILE* f = std::fopen(ppm_path, "wb");
+    if (f == nullptr) return;
+    std::fprintf(f, "P6\n240 240\n255\n");
+    for (q3d::rgb565 p : pixels) {
+        const q3d::rgb8 c = p.to_rgb8();
+        std::fputc(c.r, f), std::fputc(c.g, f), std::fputc(c.b, f);
+    }
+    std::fclose(f);
+}
