@@ -4,7 +4,7 @@ if(NOT TARGET q3d_ports OR NOT TARGET q3d_host)
   return()
 endif()
 
-q3d_test(q3d_panel_driver test_golden.cpp test_driver.cpp test_mcu_hal.cpp ports_header_check.cpp)
+q3d_test(q3d_panel_driver test_golden.cpp test_driver.cpp test_mcu_hal.cpp test_double_buffer.cpp ports_header_check.cpp)
 target_link_libraries(q3d_panel_driver PRIVATE q3d_ports q3d_host)
 target_compile_definitions(q3d_panel_driver PRIVATE Q3D_PANEL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # The ports headers hold lib/'s rules: this file compiles them all without exceptions or RTTI, warnings

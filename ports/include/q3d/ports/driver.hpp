@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "q3d/ports/async_bus.hpp"
 #include "q3d/ports/bus.hpp"
 #include "q3d/ports/panel_config.hpp"
 #include "q3d/ports/wire.hpp"
@@ -101,6 +102,24 @@ public:
 
     [[nodiscard]] status set_backlight(std::uint8_t level) { return bus_.set_backlight(level); }
 
+    // Asynchronous pixels (async_bus.hpp). While on, pixels that stream as they are in memory (a band
+    // or frame already in the wire format) are started with bus.start_pixels() and the write returns
+    // with them in flight: the caller keeps that memory unchanged until wait(). Converted pixels and
+    // fills are still sent synchronously. Returns false (and stays synchronous) for a blocking bus.
+    bool set_async(bool on) {
+        async_ = on && is_async_bus_v<Bus>;
+        return async_ == on;
+    }
+    [[nodiscard]] bool async() const { return async_; }
+    // The transfer in flight finished (ok at once on a blocking bus); the first failure since the last wait.
+    [[nodiscard]] status wait() {
+        if constexpr (is_async_bus_v<Bus>) {
+            return bus_.wait();
+        } else {
+            return status::ok;
+        }
+    }
+
     // CASET/RASET/RAMWR for logical pixels [r.x0, r.x1) x [r.y0, r.y1); bad_argument when r is empty or
     // not inside the glass. The pixels that follow fill it row by row.
     [[nodiscard]] status set_window(rect r) {
@@ -123,22 +142,11 @@ public:
         return bus_.pixels(bytes, n);
     }
 
-    // n pixels of any pixel.hpp format, converted to the panel's wire format when needed.
+    // n pixels of any pixel.hpp format, converted to the panel's wire format when needed. Asynchronous
+    // (see set_async) when they stream as is: px must then stay unchanged until wait().
     template <class F>
     [[nodiscard]] status write_pixels(const F* px, std::size_t n) {
-        if (n == 0) return status::ok;
-        if (px == nullptr) return status::bad_argument;
-        const int bpp = cfg_.bytes_per_pixel();
-        if (streams_as_is<F>(bpp)) return write_bytes(reinterpret_cast<const std::uint8_t*>(px), n * sizeof(F));
-        std::uint8_t buf[convert_chunk];
-        for (std::size_t done = 0; done < n;) {
-            const std::size_t k = encode_pixels(px + done, n - done, bpp, buf, sizeof buf);
-            if (k == 0) return status::unsupported;  // not a 2 or 3 byte format
-            const status s = write_bytes(buf, k * static_cast<std::size_t>(bpp));
-            if (s != status::ok) return s;
-            done += k;
-        }
-        return status::ok;
+        return write_pixels_from(px, n, async_);
     }
 
     // The rectangle r (logical) from rows of `stride` pixels starting at `first` (the pixel at r.x0, r.y0).
@@ -188,7 +196,7 @@ public:
         std::size_t left = static_cast<std::size_t>(r.width()) * static_cast<std::size_t>(r.height());
         while (s == status::ok && left > 0) {
             const std::size_t k = left < 32 ? left : 32;
-            s = write_pixels(line, k);
+            s = write_pixels_from(line, k, false);  // the line lives on this stack: never left in flight
             left -= k;
         }
         return s;
@@ -226,6 +234,34 @@ private:
         return status::ok;
     }
 
+    template <class F>
+    status write_pixels_from(const F* px, std::size_t n, bool may_defer) {
+        if (n == 0) return status::ok;
+        if (px == nullptr) return status::bad_argument;
+        const int bpp = cfg_.bytes_per_pixel();
+        if (streams_as_is<F>(bpp)) {
+            const auto* bytes = reinterpret_cast<const std::uint8_t*>(px);
+            if constexpr (is_async_bus_v<Bus>) {
+                if (may_defer) {
+                    stats_.pixel_bytes += static_cast<std::uint32_t>(n * sizeof(F));
+                    return bus_.start_pixels(bytes, n * sizeof(F));
+                }
+            } else {
+                (void)may_defer;
+            }
+            return write_bytes(bytes, n * sizeof(F));
+        }
+        std::uint8_t buf[convert_chunk];
+        for (std::size_t done = 0; done < n;) {
+            const std::size_t k = encode_pixels(px + done, n - done, bpp, buf, sizeof buf);
+            if (k == 0) return status::unsupported;  // not a 2 or 3 byte format
+            const status s = write_bytes(buf, k * static_cast<std::size_t>(bpp));
+            if (s != status::ok) return s;
+            done += k;
+        }
+        return status::ok;
+    }
+
     status send_table(const std::uint8_t* table, std::size_t len) {
         if (table == nullptr) return len == 0 ? status::ok : status::bad_argument;
         init_table_reader r(table, len);
@@ -243,6 +279,7 @@ private:
     orientation orient_{};
     wire_stats stats_{};
     bool sleeping_ = true;
+    bool async_ = false;      // start_pixels for the caller's wire-format memory (set_async)
     bool streaming_ = false;  // a write_band RAMWR is open and continues at stream_next_y_
     int stream_next_y_ = 0;
 };
