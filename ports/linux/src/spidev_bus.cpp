@@ -5,10 +5,17 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 
 #include "q3d/ports/linux/linux_errors.hpp"
 
 namespace q3d::ports::linux_io {
+
+namespace {
+constexpr const char* dc_missing =
+    "the DC line is not wired (--dc -1 or no GPIO lines given): 4-wire SPI panels tell commands from pixels "
+    "by DC; wire it to a GPIO and pass its BCM number (--dc 25)";
+} // namespace
 
 status spidev_bus::open(const spidev_config& cfg) {
     close();
@@ -26,10 +33,17 @@ status spidev_bus::open(const spidev_config& cfg) {
         return status::bus_error;
     }
     fd_ = fd;
+    if (const char* kind = not_a_device(cfg.device)) {
+        format_not_spi(err_, sizeof err_, cfg.device, kind, 0);
+        close();
+        return status::bus_error;
+    }
     std::uint8_t mode = cfg.mode, bits = 8;
     std::uint32_t hz = cfg.pixel_hz;
     int r = sys_.ioctl(sys_.user, fd_, SPI_IOC_WR_MODE, &mode);
-    if (r < 0) {
+    if (r == -ENOTTY || r == -EINVAL) {
+        format_not_spi(err_, sizeof err_, cfg.device, nullptr, -r);  // /dev/null, a tty, ...
+    } else if (r < 0) {
         format_setup_error(err_, sizeof err_, "SPI mode", cfg.device, -r);
     } else if ((r = sys_.ioctl(sys_.user, fd_, SPI_IOC_WR_BITS_PER_WORD, &bits)) < 0) {
         format_setup_error(err_, sizeof err_, "8 bits per word", cfg.device, -r);
@@ -43,6 +57,20 @@ status spidev_bus::open(const spidev_config& cfg) {
     return status::ok;
 }
 
+// What the path is when it is not a character device (a regular file, a FIFO, ...); null otherwise or
+// when the sys table cannot tell.
+const char* spidev_bus::not_a_device(const char* path) const {
+    if (sys_.file_type == nullptr) return nullptr;
+    const int t = sys_.file_type(sys_.user, path);
+    if (t < 0 || t == S_IFCHR) return nullptr;
+    if (t == S_IFREG) return "a regular file";
+    if (t == S_IFIFO) return "a FIFO";
+    if (t == S_IFDIR) return "a directory";
+    if (t == S_IFSOCK) return "a socket";
+    if (t == S_IFBLK) return "a block device";
+    return "not a character device";
+}
+
 void spidev_bus::close() {
     if (fd_ >= 0) sys_.close(sys_.user, fd_);
     fd_ = -1;
@@ -50,11 +78,17 @@ void spidev_bus::close() {
 }
 
 status spidev_bus::set_line(line which, int value, const char* role) {
-    if (gpio_.set == nullptr) return status::unsupported;
+    if (gpio_.set == nullptr) {
+        if (which == line::dc) std::snprintf(err_, sizeof err_, "%s", dc_missing);
+        return status::unsupported;
+    }
     if (which == line::dc && value == dc_level_) return status::ok;  // skip the syscall: DC is where we left it
     const int r = gpio_.set(gpio_.user, which, value);
     if (which == line::dc) dc_level_ = r == 0 ? value : -1;
-    if (r == -ENOENT) return status::unsupported;
+    if (r == -ENOENT) {
+        if (which == line::dc) std::snprintf(err_, sizeof err_, "%s", dc_missing);
+        return status::unsupported;
+    }
     if (r < 0) {
         std::snprintf(err_, sizeof err_, "cannot set the %s line: %s", role, std::strerror(-r));
         return status::bus_error;

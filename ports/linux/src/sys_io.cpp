@@ -5,6 +5,7 @@
 #include <ctime>
 #include <fcntl.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace q3d::ports::linux_io {
@@ -27,6 +28,10 @@ long sys_read_text(void*, const char* path, char* buf, std::size_t cap) {
     ::close(fd);
     return n >= 0 ? static_cast<long>(n) : -e;
 }
+int sys_file_type(void*, const char* path) {
+    struct stat st {};
+    return ::stat(path, &st) == 0 ? static_cast<int>(st.st_mode & S_IFMT) : -errno;
+}
 void sys_sleep_ms(void*, std::uint32_t ms) {
     timespec t{static_cast<time_t>(ms / 1000u), static_cast<long>(ms % 1000u) * 1000000L};
     while (::clock_nanosleep(CLOCK_MONOTONIC, 0, &t, &t) == EINTR) {
@@ -42,6 +47,7 @@ sys_ops real_sys() {
     s.ioctl = sys_ioctl;
     s.read_text = sys_read_text;
     s.sleep_ms = sys_sleep_ms;
+    s.file_type = sys_file_type;
     return s;
 }
 

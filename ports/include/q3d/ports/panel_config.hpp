@@ -35,7 +35,7 @@ struct panel_config {
     std::uint16_t height = 0;
     std::uint16_t mem_cols = 0;      // controller memory in MADCTL MV = 0 addressing
     std::uint16_t mem_rows = 0;
-    std::uint8_t madctl[4] = {};     // per rotation, including the BGR bit the glass needs
+    std::uint8_t madctl[4] = {};     // per rotation, including the BGR bit: computed by madctl_table()
     xy_offset offsets[4] = {};       // logical address of the glass's top-left, per rotation
     bool invert = false;             // send INVON (IPS glass) instead of INVOFF
     std::uint8_t colmod = dcs::colmod_16bpp;
@@ -109,6 +109,35 @@ struct orientation {
 }
 [[nodiscard]] constexpr int logical_height(const panel_config& c, orientation o) {
     return (o.rotation & 1u) ? c.width : c.height;
+}
+
+// How a module's glass sits on its controller's memory, from which every rotation's MADCTL follows:
+// the memory mirrors (MX, MY) that show rotation 0 upright, and the colour order the glass expects.
+struct madctl_basis {
+    bool mx = false;
+    bool my = false;
+    bool bgr = false;
+};
+
+// MADCTL of rotation r (0..3, each a quarter turn clockwise). Turning the image a quarter turn clockwise
+// exchanges the axes (MV) and mirrors the new x (MX): the unmirrored sequence is none, MX|MV, MX|MY,
+// MY|MV; the basis's mirrors compose with it by exclusive or (a mirror applied twice cancels).
+[[nodiscard]] constexpr std::uint8_t madctl_of_rotation(madctl_basis b, std::uint8_t r) {
+    constexpr std::uint8_t turns[4] = {0, dcs::madctl_mx | dcs::madctl_mv, dcs::madctl_mx | dcs::madctl_my,
+                                       dcs::madctl_my | dcs::madctl_mv};
+    const std::uint8_t flips = static_cast<std::uint8_t>((b.mx ? dcs::madctl_mx : 0u) | (b.my ? dcs::madctl_my : 0u));
+    return static_cast<std::uint8_t>((turns[r & 3u] ^ flips) | (b.bgr ? dcs::madctl_bgr : 0u));
+}
+
+// Fills c.madctl for every rotation from the basis (what each controller's make() calls).
+constexpr void set_madctl(panel_config& c, madctl_basis b) {
+    for (std::uint8_t r = 0; r < 4; ++r) c.madctl[r] = madctl_of_rotation(b, r);
+}
+
+// The same panel with the other colour order (for modules whose glass is wired the other way round).
+[[nodiscard]] constexpr panel_config with_other_colour_order(panel_config c) {
+    for (std::uint8_t& m : c.madctl) m = static_cast<std::uint8_t>(m ^ dcs::madctl_bgr);
+    return c;
 }
 
 // MADCTL for an orientation: mirroring x flips MX when the axes are not exchanged, else MY (with MV the

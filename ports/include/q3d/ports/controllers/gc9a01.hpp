@@ -52,10 +52,7 @@ inline constexpr std::uint8_t init_table[] = {
     c.height = 240;
     c.mem_cols = 240;
     c.mem_rows = 240;
-    c.madctl[0] = dcs::madctl_bgr;
-    c.madctl[1] = dcs::madctl_mx | dcs::madctl_mv | dcs::madctl_bgr;
-    c.madctl[2] = dcs::madctl_mx | dcs::madctl_my | dcs::madctl_bgr;
-    c.madctl[3] = dcs::madctl_my | dcs::madctl_mv | dcs::madctl_bgr;
+    set_madctl(c, {false, false, true});  // upright as the memory, BGR glass
     c.invert = true;
     c.colmod = dcs::colmod_16bpp;
     c.init = init_table;

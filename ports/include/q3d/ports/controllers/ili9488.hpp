@@ -33,10 +33,7 @@ inline constexpr std::uint8_t init_table[] = {
     c.height = 480;
     c.mem_cols = 320;
     c.mem_rows = 480;
-    c.madctl[0] = dcs::madctl_mx | dcs::madctl_bgr;
-    c.madctl[1] = dcs::madctl_mv | dcs::madctl_bgr;
-    c.madctl[2] = dcs::madctl_my | dcs::madctl_bgr;
-    c.madctl[3] = dcs::madctl_mx | dcs::madctl_my | dcs::madctl_mv | dcs::madctl_bgr;
+    set_madctl(c, {true, false, true});  // memory columns mirrored for rotation 0, BGR glass
     c.invert = false;
     c.colmod = dcs::colmod_18bpp;
     c.init = init_table;

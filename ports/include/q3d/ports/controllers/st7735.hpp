@@ -39,10 +39,7 @@ inline constexpr std::uint8_t init_table[] = {
     c.height = h;
     c.mem_cols = 132;
     c.mem_rows = 162;
-    c.madctl[0] = dcs::madctl_mx | dcs::madctl_my | dcs::madctl_bgr;
-    c.madctl[1] = dcs::madctl_my | dcs::madctl_mv | dcs::madctl_bgr;
-    c.madctl[2] = dcs::madctl_bgr;
-    c.madctl[3] = dcs::madctl_mx | dcs::madctl_mv | dcs::madctl_bgr;
+    set_madctl(c, {true, true, true});  // the memory turned half a turn for rotation 0, BGR glass
     c.offsets[0] = o0;
     c.offsets[1] = o1;
     c.offsets[2] = o2;

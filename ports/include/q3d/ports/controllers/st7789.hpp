@@ -29,11 +29,6 @@ inline constexpr std::uint8_t init_table[] = {
     0xE1, 14, 0xD0, 0x04, 0x0C, 0x11, 0x13, 0x2C, 0x3F, 0x44, 0x51, 0x2F, 0x1F, 0x1F, 0x20, 0x23,  // NVGAMCTRL
 };
 
-inline constexpr std::uint8_t rot0 = 0x00;
-inline constexpr std::uint8_t rot1 = dcs::madctl_mx | dcs::madctl_mv;
-inline constexpr std::uint8_t rot2 = dcs::madctl_mx | dcs::madctl_my;
-inline constexpr std::uint8_t rot3 = dcs::madctl_my | dcs::madctl_mv;
-
 [[nodiscard]] constexpr panel_config make(const char* variant, std::uint16_t w, std::uint16_t h, xy_offset o0,
                                           xy_offset o1, xy_offset o2, xy_offset o3) {
     panel_config c;
@@ -43,10 +38,7 @@ inline constexpr std::uint8_t rot3 = dcs::madctl_my | dcs::madctl_mv;
     c.height = h;
     c.mem_cols = 240;
     c.mem_rows = 320;
-    c.madctl[0] = rot0;
-    c.madctl[1] = rot1;
-    c.madctl[2] = rot2;
-    c.madctl[3] = rot3;
+    set_madctl(c, {false, false, false});  // upright as the memory, RGB glass
     c.offsets[0] = o0;
     c.offsets[1] = o1;
     c.offsets[2] = o2;

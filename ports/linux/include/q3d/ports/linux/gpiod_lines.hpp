@@ -2,9 +2,11 @@
 //
 // The chip is found by label, not number (Raspberry Pi 5 moved the header GPIOs from gpiochip4 to
 // gpiochip0 in kernel 6.6; older Pis: pinctrl-bcm2711 / pinctrl-bcm2835). Lines are requested as
-// outputs under the consumer name "q3d". Built against libgpiod 1.6 (Debian 12, Raspberry Pi OS
-// bookworm) or 2.x (Debian 13), chosen at configure time (Q3D_GPIOD_MAJOR); 2.x is compile-tested only
-// where it is installed. Errors name the gpio group (permissions) and the CE0/CE1 pins (EBUSY).
+// outputs under the consumer name "q3d"; close() releases them in reverse order, then the chip, and
+// a failed open() leaves nothing open. Built against libgpiod 1.6 (Debian 12, Raspberry Pi OS bookworm)
+// or 2.x (Debian 13), chosen at configure time (Q3D_GPIOD_MAJOR); tests/panel runs the line logic over
+// recording doubles of both APIs and the real 2.x library. Errors name the gpio group (permissions),
+// the consumer holding a busy line (and CE0/CE1), and the chips found when no label matches.
 #pragma once
 #include <cstdint>
 
@@ -15,6 +17,7 @@ namespace q3d::ports::linux_io {
 
 struct gpio_pins {
     const char* chip_labels = "pinctrl-rp1,pinctrl-bcm2711,pinctrl-bcm2835";  // first match wins
+    const char* chip = nullptr;  // set: a path (/dev/gpiochip0), a name (gpiochip0) or labels instead
     int dc = 25;          // line offsets (= BCM GPIO numbers on a Pi); -1 = not wired
     int reset = 27;
     int backlight = 18;
@@ -36,6 +39,7 @@ public:
 
 private:
     static int set_value(void* self, line which, int value);
+    status open_chip(const gpio_pins& pins);
     status request(int offset, const char* role, int slot);
 
     void* chip_ = nullptr;      // gpiod_chip*

@@ -60,6 +60,7 @@ public:
 private:
     status stream(const std::uint8_t* bytes, std::size_t n, std::uint32_t hz);
     status set_line(line which, int value, const char* role);
+    const char* not_a_device(const char* path) const;
 
     sys_ops sys_;
     gpio_ops gpio_;

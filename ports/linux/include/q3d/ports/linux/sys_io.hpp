@@ -17,6 +17,7 @@ struct sys_ops {
     int (*ioctl)(void* user, int fd, unsigned long request, void* arg) = nullptr;  // >= 0, or -errno
     long (*read_text)(void* user, const char* path, char* buf, std::size_t cap) = nullptr;  // bytes, or -errno
     void (*sleep_ms)(void* user, std::uint32_t ms) = nullptr;
+    int (*file_type)(void* user, const char* path) = nullptr;  // stat(2)'s S_IFMT bits, or -errno; optional
 };
 
 // The table that calls the kernel (open(2), close(2), ioctl(2), read(2), clock_nanosleep(2)).
