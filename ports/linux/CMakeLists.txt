@@ -27,6 +27,7 @@ if(NOT Q3D_GPIOD_FOUND)
   return()
 endif()
 string(REGEX MATCH "^[0-9]+" Q3D_GPIOD_MAJOR "${Q3D_GPIOD_VERSION}")
+set(Q3D_GPIOD_MAJOR ${Q3D_GPIOD_MAJOR} CACHE INTERNAL "libgpiod API major version of the target (tests/panel reads it)")
 message(STATUS "q3d: libgpiod ${Q3D_GPIOD_VERSION} (${CMAKE_SYSTEM_PROCESSOR}): building q3d_port_linux (API ${Q3D_GPIOD_MAJOR}.x)")
 
 set(q3d_port_linux_sources src/spidev_bus.cpp src/transfer_plan.cpp src/linux_errors.cpp src/sys_io.cpp src/threaded_bus.cpp

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <sys/stat.h>
+#include <utility>
 #include <vector>
 
 #include "q3d/ports/driver.hpp"
@@ -231,6 +233,52 @@ TEST(LinuxSpidev, NotOpenIsAnErrorNotACrash) {
     ASSERT_EQ(nogpio.open({}), q3d::status::ok);
     EXPECT_EQ(nogpio.command(0x29, nullptr, 0), q3d::status::bus_error);  // DC is required
     EXPECT_EQ(nogpio.set_reset(true), q3d::status::unsupported);
+}
+
+TEST(LinuxSpidev, NotAnSpiDeviceSaysWhatItIs) {
+    fake_kernel k;
+    sys_ops sys = fake_sys(k);
+    static int kind = 0;
+    sys.file_type = [](void*, const char*) { return kind; };
+    for (const auto& [type, word] : {std::pair{S_IFREG, "a regular file"}, {S_IFIFO, "a FIFO"}, {S_IFDIR, "a directory"}}) {
+        kind = type;
+        spidev_bus bus(sys, fake_gpio(k));
+        EXPECT_EQ(bus.open({}), q3d::status::bus_error);
+        EXPECT_NE(std::string(bus.error()).find(std::string("is not an SPI device: it is ") + word), std::string::npos)
+            << bus.error();
+    }
+    // A character device that is not spidev (/dev/null, a tty) refuses SPI_IOC_WR_MODE with ENOTTY.
+    kind = S_IFCHR;
+    sys.ioctl = [](void*, int, unsigned long, void*) { return -ENOTTY; };
+    spidev_bus bus(sys, fake_gpio(k));
+    EXPECT_EQ(bus.open({}), q3d::status::bus_error);
+    EXPECT_NE(std::string(bus.error()).find("is not an SPI device: it refuses the SPI ioctls"), std::string::npos)
+        << bus.error();
+}
+
+TEST(LinuxSpidev, MissingDevicesNameTheRealCause) {
+    char buf[256];
+    EXPECT_NE(std::string(format_open_error(buf, sizeof buf, "", ENOENT, "spi")).find("no device path given"),
+              std::string::npos);
+    const std::string typo = format_open_error(buf, sizeof buf, "/dve/spidev0.0", ENOENT, "spi");
+    EXPECT_NE(typo.find("there is no directory /dve"), std::string::npos) << typo;
+    EXPECT_EQ(typo.find("enable SPI"), std::string::npos) << typo;
+    const std::string off = format_open_error(buf, sizeof buf, "/dev/spidev0.0", ENOENT, "spi");
+    EXPECT_NE(off.find("dtparam=spi=on in /boot/firmware/config.txt"), std::string::npos) << off;
+}
+
+TEST(LinuxSpidev, DcNotWiredIsExplained) {
+    fake_kernel k;
+    gpio_ops no_dc;
+    no_dc.set = [](void*, line which, int) { return which == line::dc ? -ENOENT : 0; };
+    spidev_bus bus(fake_sys(k), no_dc);
+    ASSERT_EQ(bus.open({}), q3d::status::ok);
+    EXPECT_EQ(bus.command(0x29, nullptr, 0), q3d::status::bus_error);
+    EXPECT_NE(std::string(bus.error()).find("DC line is not wired"), std::string::npos) << bus.error();
+    spidev_bus none(fake_sys(k), gpio_ops{});
+    ASSERT_EQ(none.open({}), q3d::status::ok);
+    EXPECT_EQ(none.pixels(reinterpret_cast<const std::uint8_t*>("ab"), 2), q3d::status::bus_error);
+    EXPECT_NE(std::string(none.error()).find("DC line is not wired"), std::string::npos) << none.error();
 }
 
 } // namespace
