@@ -6,6 +6,7 @@
 #   ./build.sh test                     build everything (dev preset) and run the whole test suite
 #   ./build.sh sanitize                 the whole suite under ASan + UBSan
 #   ./build.sh firmware                 cross-build for Cortex-M0/M4F and check the objects (see tests/firmware)
+#   ./build.sh examples                 the example firmware on the host and under qemu-system-arm: equal CRCs
 #   ./build.sh cross                    aarch64, armhf, Cortex-M0/M4F builds run under qemu: bit-identical results
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
 set -euo pipefail
@@ -70,6 +71,11 @@ firmware)
         preset_build "$p"
         bash "$root/tests/firmware/check_objects.sh" "$root/build/$p"
     done
+    ;;
+examples)
+    need "${pkgs_build[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    preset_build dev q3d_example_firmware
+    bash "$root/examples/firmware/run_qemu.sh" "$root"
     ;;
 cross)
     need "${pkgs_build[@]}" "${pkgs_cross[@]}" "${pkgs_firmware[@]}"

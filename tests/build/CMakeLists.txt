@@ -23,3 +23,13 @@ add_test(NAME q3d_build_consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DQ3D_SOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-find
           -DMODE=find_package -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
 set_tests_properties(q3d_build_consumer_add_subdirectory q3d_build_consumer_find_package PROPERTIES TIMEOUT 300)
+
+# The same consumer as Cortex-M0 firmware (add_subdirectory under the arm-none-eabi toolchain): built only.
+find_program(Q3D_ARM_GXX arm-none-eabi-g++)
+if(Q3D_ARM_GXX)
+  add_test(NAME q3d_build_consumer_cortex_m0
+    COMMAND ${CMAKE_COMMAND} -DQ3D_SOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-m0
+            -DMODE=cross -DTOOLCHAIN=${PROJECT_SOURCE_DIR}/cmake/toolchains/arm-none-eabi-cortex-m0.cmake
+            -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+  set_tests_properties(q3d_build_consumer_cortex_m0 PROPERTIES TIMEOUT 300)
+endif()

@@ -18,5 +18,8 @@ else()
   message(FATAL_ERROR "set Q3D_CONSUME to subdirectory or find_package")
 endif()
 
-add_executable(consumer main.cpp)
+add_executable(consumer main.cpp library_calls.cpp)
 target_link_libraries(consumer PRIVATE q3d::q3d)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  target_link_options(consumer PRIVATE --specs=nosys.specs)  # a bare-metal consumer: built, not run
+endif()

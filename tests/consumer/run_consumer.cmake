@@ -15,9 +15,15 @@ if(MODE STREQUAL "find_package")
   run(${CMAKE_COMMAND} --install ${WORK}/q3d --prefix ${WORK}/prefix)
   run(${CMAKE_COMMAND} -S ${consumer_src} -B ${WORK}/consumer -G ${GENERATOR}
       -DQ3D_CONSUME=find_package -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+elseif(MODE STREQUAL "cross")
+  # add_subdirectory(q3d) from a bare-metal project with TOOLCHAIN (a file of cmake/toolchains/).
+  run(${CMAKE_COMMAND} -S ${consumer_src} -B ${WORK}/consumer -G ${GENERATOR} -DCMAKE_BUILD_TYPE=MinSizeRel
+      -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN} -DQ3D_CONSUME=subdirectory -DQ3D_SOURCE=${Q3D_SOURCE})
 else()
   run(${CMAKE_COMMAND} -S ${consumer_src} -B ${WORK}/consumer -G ${GENERATOR}
       -DQ3D_CONSUME=subdirectory -DQ3D_SOURCE=${Q3D_SOURCE})
 endif()
 run(${CMAKE_COMMAND} --build ${WORK}/consumer)
-run(${WORK}/consumer/consumer)
+if(NOT MODE STREQUAL "cross")
+  run(${WORK}/consumer/consumer)
+endif()

@@ -33,6 +33,18 @@ for o in "${objects[@]}"; do
     fi
 done
 
+# The example firmware (examples/firmware), a whole linked image with its start-up code: none of it either.
+example="$build/examples/firmware/q3d_example_firmware"
+if [ -f "$example" ]; then
+    hits=$($nm --defined-only "$example" | awk '{print $NF}' | grep -E "$forbidden" || true)
+    if [ -n "$hits" ]; then
+        echo "check_objects: the example firmware links forbidden symbols:"; echo "$hits" | sed 's/^/    /'
+        bad=1
+    else
+        echo "check_objects: examples/firmware image free of float, allocation, exceptions, RTTI, iostream"
+    fi
+fi
+
 # Gouraud-only firmware: the per-pixel Phong machinery must not be linked.
 prog="$build/tests/firmware/q3d_firmware_gouraud"
 [ -f "$prog" ] || { echo "check_objects: missing $prog"; exit 1; }

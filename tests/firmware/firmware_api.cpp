@@ -21,6 +21,9 @@
 #include "q3d/raster/solid_shader.hpp"
 #include "q3d/shade/draw.hpp"
 #include "q3d/shade/select.hpp"
+#include "q3d/meshes/cube.hpp"
+#include "q3d/meshes/icosphere.hpp"
+#include "q3d/scene.hpp"
 
 namespace fw {
 
@@ -103,6 +106,21 @@ std::int32_t math_core(std::int32_t a, std::int32_t b, q3d::mat3& m) {
     return (x * y).raw() + mul_sat(x, y).raw() + n.x.raw() + static_cast<std::int32_t>(q3d::pow_unit_int(
                static_cast<std::uint32_t>(b) & 0x7FFFu, 64)) + static_cast<std::int32_t>(q3d::rsqrt32(
                static_cast<std::uint32_t>(a)).m) + (s == q3d::status::ok ? 1 : 0);
+}
+
+// The front door (scene.hpp) as firmware uses it: an icosphere into static arrays, framed, every mode
+// chosen at run time, in bands.
+q3d::status scene_front_door(q3d::rgb565_be* color, std::uint16_t* depth, std::uint16_t turn, q3d::shading md) {
+    static std::int16_t pos[3 * 162], nrm[3 * 162];
+    static std::uint16_t idx[3 * 320];
+    static q3d::scene<2, 9> sc;
+    q3d::status s = q3d::meshes::make_icosphere(4, pos, nrm, idx, 162, 320, sc.model);
+    if (turn & 1u) sc.model = q3d::meshes::cube();
+    sc.yaw = turn;
+    sc.mode = md;
+    if (s == q3d::status::ok) s = q3d::prepare(sc, 240, 240);
+    if (s != q3d::status::ok) return s;
+    return q3d::draw_bands(sc, color, depth, 8, [](const q3d::framebuffer<q3d::rgb565_be>&) { return q3d::status::ok; });
 }
 
 } // namespace fw

@@ -50,8 +50,10 @@ inline q3d::status render_framed(const q3d::mesh& m, int w, int h, q3d::q16_16 f
     shade::light l{};
     l.vector = {q16_16::from_int(-1), q16_16::from_int(1), q16_16::from_int(1)};
     ls.add(l);
+    shade::material mat{};
+    mat.specular = {0, 0, 0};  // diffuse only: the gouraud<0> kernel below needs no feature
     shade::lighting<1> lt{};
-    s = shade::prepare(ls, shade::material{}, st.position_frac_bits, lt);
+    s = shade::prepare(ls, mat, st.position_frac_bits, lt);
     if (s != status::ok) return s;
     out.w = w;
     out.h = h;

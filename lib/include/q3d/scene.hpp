@@ -25,8 +25,8 @@
 // it). Errors: prepare returns status::bad_argument for a mesh without positions or a size the
 // framing or the lighting rejects (see fit.hpp, setup.hpp), unsupported for specular light with
 // SpecularBits = 0; draw returns what the draw underneath returns.
-// Cost: prepare is per-frame setup (a pass over the vertices only when the mesh changes; the t^n
-// table only when the shininess changes); draw is the chosen kernel's.
+// Cost: prepare is per-frame setup (two passes over the vertices for the bounding sphere, cheaper than
+// the draw's own vertex stage; the t^n table only when the shininess changes); draw is the kernel's.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -92,10 +92,7 @@ struct scene {
     framing frame{};
     bounding_sphere bounds{};
 
-    // prepare()'s caches: the mesh the bounds belong to, the shininess the table holds.
-    const std::int16_t* bounds_of = nullptr;
-    std::uint32_t bounds_count = 0;
-    int spec_shininess = 0;
+    int spec_shininess = 0;  // the shininess the table holds (0: none yet)
     std::uint16_t spec_storage[SpecularBits > 0 ? (1 << SpecularBits) + 1 : 1]{};
 };
 
@@ -104,11 +101,7 @@ namespace detail {
 template <int L, int B>
 [[nodiscard]] status prepare_camera(scene<L, B>& sc, int width, int height) {
     if (width <= 0 || height <= 0) return status::bad_argument;
-    if (sc.bounds_of != sc.model.positions || sc.bounds_count != sc.model.vertex_count) {
-        if (mesh_bounding_sphere(sc.model, sc.bounds) != status::ok) return status::bad_argument;
-        sc.bounds_of = sc.model.positions;
-        sc.bounds_count = sc.model.vertex_count;
-    }
+    if (mesh_bounding_sphere(sc.model, sc.bounds) != status::ok) return status::bad_argument;
     const q16_16 aspect = q16_16::ratio(width, height), zero{};
     if (frame_mesh(sc.bounds, sc.fov_y, aspect, sc.fill, sc.frame) != status::ok) return status::bad_argument;
     mat4 view{}, proj{};

@@ -1,0 +1,31 @@
+# examples/firmware: the example firmware (see main.cpp). On the Cortex-M presets it is a bare-metal
+# image for qemu-system-arm's micro:bit (cortex-m0, 6-line bands in 16 KiB of RAM) or MPS2-AN386
+# (cortex-m4f, 16-line bands); on the host, q3d_example_firmware_host runs the same code and checks
+# the glass CRC against a whole-frame render (CTest q3d_example_firmware_host). run_qemu.sh runs the
+# boards and compares their CRC with the host's (./build.sh examples, CI).
+set(example_fw_common main.cpp spi_model.cpp)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  if(CMAKE_SYSTEM_PROCESSOR STREQUAL "cortex-m0")
+    set(example_board microbit)
+    set(example_lines 6)
+  else()
+    set(example_board mps2_an386)
+    set(example_lines 16)
+  endif()
+  add_executable(q3d_example_firmware ${example_fw_common} board_qemu.cpp startup.cpp)
+  target_compile_definitions(q3d_example_firmware PRIVATE EXAMPLE_BAND_LINES=${example_lines})
+  set(example_ld ${CMAKE_CURRENT_SOURCE_DIR}/${example_board}.ld)
+  target_link_options(q3d_example_firmware PRIVATE -nostartfiles --specs=nano.specs -T${example_ld}
+    -Wl,-Map=$<TARGET_FILE:q3d_example_firmware>.map)
+  set_target_properties(q3d_example_firmware PROPERTIES LINK_DEPENDS ${example_ld})
+else()
+  add_executable(q3d_example_firmware ${example_fw_common} board_host.cpp host_reference.cpp)
+  target_compile_definitions(q3d_example_firmware PRIVATE EXAMPLE_HOST)
+  if(Q3D_BUILD_TESTS)
+    add_test(NAME q3d_example_firmware_host COMMAND q3d_example_firmware)
+    set_tests_properties(q3d_example_firmware_host PROPERTIES PASS_REGULAR_EXPRESSION "frame crc32 [0-9a-f]+")
+  endif()
+endif()
+target_link_libraries(q3d_example_firmware PRIVATE q3d::q3d)
+target_include_directories(q3d_example_firmware PRIVATE ${PROJECT_SOURCE_DIR}/ports/include)
+q3d_warnings(q3d_example_firmware)

@@ -1,0 +1,25 @@
+/* examples/firmware/mps2_an386.ld - MPS2-AN386 (Cortex-M4F): 4 MiB of code memory at 0, 4 MiB of RAM at
+ * 0x20000000.
+ * Flash holds the vectors, code, constants (the mesh) and the initial values of .data; RAM holds
+ * .data, .bss (the band buffers, the scene) and the stack, which grows down from the top of RAM.
+ * Check what is left for the stack: arm-none-eabi-size the .elf, RAM minus .data minus .bss. */
+MEMORY
+{
+  FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 4M
+  RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 4M
+}
+ENTRY(example_reset)
+SECTIONS
+{
+  .text : {
+    KEEP(*(.vectors))          /* the core reads the vector table at address 0 */
+    *(.text*)
+    *(.rodata*)
+    . = ALIGN(4);
+  } > FLASH
+  .ARM.exidx : { *(.ARM.exidx*) } > FLASH
+  __data_load = LOADADDR(.data);
+  .data : { __data_start = .; *(.data*) . = ALIGN(4); __data_end = .; } > RAM AT > FLASH
+  .bss (NOLOAD) : { __bss_start = .; *(.bss*) *(COMMON) . = ALIGN(4); __bss_end = .; } > RAM
+  __stack_top = ORIGIN(RAM) + LENGTH(RAM);
+}
