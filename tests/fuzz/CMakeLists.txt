@@ -11,7 +11,7 @@ foreach(src ${Q3D_FUZZ_SOURCES})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${target} PRIVATE q3d::q3d)
-  if(TARGET q3d_host)
+  if(TARGET q3d_host AND NOT name STREQUAL "fuzz_draw")  # fuzz_draw needs lib/ alone
     target_link_libraries(${target} PRIVATE q3d_host)
   endif()
 endforeach()

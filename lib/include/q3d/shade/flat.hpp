@@ -25,10 +25,23 @@ template <unsigned Features, int MaxLights, class Spec>
                                                   std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
     const vec4_16 a = transform_vertex(st.xf.model_view, m, i0), b = transform_vertex(st.xf.model_view, m, i1),
                   c = transform_vertex(st.xf.model_view, m, i2);
-    const std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
+    std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
                                 std::int64_t(b.z.raw()) - a.z.raw()};
-    const std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
+    std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
                                 std::int64_t(c.z.raw()) - a.z.raw()};
+    // Edges of saturated vertices reach 2^32: halve both until every product fits int64 (no UB; only
+    // triangles over 2^15 units long are touched, and the normal's direction barely changes).
+    std::int64_t em = 0;
+    for (int k = 0; k < 3; ++k) {
+        const std::int64_t a1 = e1[k] < 0 ? -e1[k] : e1[k], a2 = e2[k] < 0 ? -e2[k] : e2[k];
+        em = a1 > em ? a1 : em;
+        em = a2 > em ? a2 : em;
+    }
+    for (; em >= (std::int64_t(1) << 31); em /= 2)
+        for (int k = 0; k < 3; ++k) {
+            e1[k] /= 2;
+            e2[k] /= 2;
+        }
     std::int64_t n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     // Bring the cross product (up to ~2^66 in theory, far less in practice) into q16_16 raw range.
     std::int64_t mx = 0;
@@ -47,8 +60,9 @@ template <unsigned Features, int MaxLights, class Spec>
                                      std::int64_t(a.z.raw()) + b.z.raw() + c.z.raw()};
         for (int k = 0; k < 3; ++k) {
             // centroid (sum / 3, q16_16) in kernel units 2^-(F+8).
-            const std::int64_t q = q3d::detail::shr_round(sum[k], 16 - (st.position_frac_bits + 8));
-            p[k] = static_cast<std::int32_t>(q / 3);
+            // Saturated to +-(2^31 - 1) as view_position does (a centroid beyond it would truncate).
+            const std::int64_t q = q3d::detail::shr_round(sum[k], 16 - (st.position_frac_bits + 8)) / 3;
+            p[k] = static_cast<std::int32_t>(q > INT32_MAX ? INT32_MAX : (q < -INT32_MAX ? -INT32_MAX : q));
         }
     }
     return light_at<Features>(lt, spec, un, p);
