@@ -48,3 +48,10 @@ if(TARGET q3d_port_linux)
     target_link_libraries(q3d_panel_gpio_real2 PRIVATE q3d_port_linux_gpiod2 q3d_test_libgpiod2)
   endif()
 endif()
+
+# q3d-pi: --dry-run glass equal to q3d-sim's, its messages, a clean stop on SIGTERM.
+if(TARGET q3d-pi AND TARGET q3d-sim)
+  add_test(NAME q3d_pi_dry_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_pi.sh $<TARGET_FILE:q3d-pi>
+           $<TARGET_FILE:q3d-sim> ${CMAKE_CURRENT_BINARY_DIR}/pi-check)
+  set_tests_properties(q3d_pi_dry_run PROPERTIES TIMEOUT 300)
+endif()
