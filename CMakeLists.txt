@@ -23,7 +23,8 @@ include(Q3dWarnings)
 
 add_subdirectory(lib)
 
-if(Q3D_BUILD_PORTS AND EXISTS ${PROJECT_SOURCE_DIR}/ports/CMakeLists.txt)
+# q3d::ports (header-only drivers) always exists; Q3D_BUILD_PORTS adds the Linux transport and q3d-pi.
+if(EXISTS ${PROJECT_SOURCE_DIR}/ports/CMakeLists.txt)
   add_subdirectory(ports)
 endif()
 if(Q3D_BUILD_HOST_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/host_sim/CMakeLists.txt)

@@ -7,6 +7,7 @@
 #   ./build.sh sanitize                 the whole suite under ASan + UBSan
 #   ./build.sh firmware                 cross-build for Cortex-M0/M4F and check the objects (see tests/firmware)
 #   ./build.sh cross                    aarch64, armhf, Cortex-M0/M4F builds run under qemu: bit-identical results
+#   ./build.sh pi [q3d-pi options]      build q3d-pi (Raspberry Pi SPI panels) and run it (docs/raspberry-pi.md)
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -20,6 +21,9 @@ pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
 pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
 pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user qemu-system-arm)
 pkgs_fuzz=(clang libclang-rt-dev)
+# The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch).
+pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev)
+pkgs_pi=(libgpiod-dev)
 
 need() {
     local missing=()
@@ -32,6 +36,23 @@ need() {
     [ "$(id -u)" -eq 0 ] || sudo=(sudo)
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# need_arch ARCH...: the multiarch packages for each Debian architecture (adds the architecture first).
+need_arch() {
+    local sudo=() added=0
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    for a in "$@"; do
+        if ! dpkg --print-foreign-architectures | grep -qx "$a"; then
+            echo "q3d: adding the Debian architecture $a (dpkg --add-architecture $a)"
+            "${sudo[@]}" dpkg --add-architecture "$a"
+            added=1
+        fi
+    done
+    [ "$added" -eq 0 ] || "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    local want=()
+    for a in "$@"; do for p in "${pkgs_multiarch[@]}"; do want+=("$p:$a"); done; done
+    need "${want[@]}"
 }
 
 preset_build() {  # preset [targets...]
@@ -72,8 +93,15 @@ firmware)
     done
     ;;
 cross)
-    need "${pkgs_build[@]}" "${pkgs_cross[@]}" "${pkgs_firmware[@]}"
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_cross[@]}" "${pkgs_firmware[@]}"
+    need_arch arm64 armhf
     bash "$root/tests/firmware/check_cross.sh" "$root"
+    ;;
+pi)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_pi[@]}"
+    cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$root/build/release" -j "$jobs" --target q3d-pi
+    cd "$here" && exec "$root/build/release/ports/linux/q3d-pi/q3d-pi" "$@"
     ;;
 fuzz)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_fuzz[@]}"
@@ -81,7 +109,7 @@ fuzz)
     bash "$root/tests/fuzz/run_fuzzers.sh" "$root/build/fuzz" "${1:-30}"
     ;;
 *)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     [ "$cmd" = help ] || exit 2
     ;;
 esac

@@ -18,7 +18,9 @@ if(Q3D_INSTALL)
   install(TARGETS q3d_ports EXPORT q3dTargets)
 endif()
 
-# MCU builds (CMAKE_SYSTEM_NAME Generic) get the drivers alone and hear nothing about libgpiod.
-if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+# q3d::ports is always there (the README's firmware snippet links it); the Linux transport only with
+# Q3D_BUILD_PORTS (on for the top-level project). MCU builds (CMAKE_SYSTEM_NAME Generic) get the
+# drivers alone and hear nothing about libgpiod.
+if(Q3D_BUILD_PORTS AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_subdirectory(linux)
 endif()

@@ -6,10 +6,10 @@ project(q3d_consumer LANGUAGES CXX)
 
 if(Q3D_CONSUME STREQUAL "subdirectory")
   add_subdirectory(${Q3D_SOURCE} q3d)
-  # As a subproject q3d must bring only the library: no tests, simulator or ports.
-  foreach(t q3d-sim q3d_host q3d_ports gtest)
+  # As a subproject q3d brings the library and the header-only drivers: no tests, simulator or transports.
+  foreach(t q3d-sim q3d_host q3d_port_linux q3d-pi gtest)
     if(TARGET ${t})
-      message(FATAL_ERROR "q3d as a subproject defined ${t}; only q3d::q3d was expected")
+      message(FATAL_ERROR "q3d as a subproject defined ${t}; only q3d::q3d and q3d::ports were expected")
     endif()
   endforeach()
 elseif(Q3D_CONSUME STREQUAL "find_package")
@@ -19,4 +19,8 @@ else()
 endif()
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE q3d::q3d)
+target_link_libraries(consumer PRIVATE q3d::q3d q3d::ports)
+if(TARGET q3d::port_linux)
+  target_link_libraries(consumer PRIVATE q3d::port_linux)
+  target_compile_definitions(consumer PRIVATE Q3D_CONSUMER_LINUX=1)
+endif()
