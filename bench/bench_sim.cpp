@@ -1,19 +1,28 @@
 // bench/bench_sim.cpp - the host simulator's mesh path: loading (parse + fit + normals) and scene
-// building. Host-only work: these figures say how long q3d-sim takes to get a mesh ready, not how fast
-// firmware draws it (see bench_raster / bench_shade for that).
+// building (host-only work: how long q3d-sim takes to get a mesh ready), and the issue-9 frame: a
+// simulator scene drawn through lib/ the way firmware draws it (240x240 RGB565 + 16-bit depth, one
+// directional light, viewer at infinity, shininess 32), as a full frame and in 8- and 16-line bands.
+//
+//   Q3D_BENCH_ITERATIONS=2 valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*sim_frame*' \
+//       build/release/bench/bench_sim --benchmark_filter='frame565/bunny/gouraud/full/'   # Ir / 2 per frame
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "mesh_io/load.hpp"
+#include "render/draw_modes.hpp"
+#include "render/scene_setup.hpp"
 #include "scenes/assets.hpp"
 #include "scenes/scenes.hpp"
+#include "q3d/band.hpp"
 
 namespace {
 
+using namespace q3d;
 using namespace q3d::sim;
 
 std::string_view bunny_text() {
@@ -78,6 +87,70 @@ void BM_scene(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_scene, teapot, "teapot");
 BENCHMARK_CAPTURE(BM_scene, sphere, "sphere");
 BENCHMARK_CAPTURE(BM_scene, fan, "fan");
+
+// One frame: clear, draw (in bands of band_lines rows when > 0). Not inlined, so callgrind can
+// collect exactly this function (--toggle-collect='*sim_frame*').
+[[gnu::noinline]] status sim_frame(const scene_setup& s, const mode_params& mp, int band_lines,
+                                   std::vector<rgb565>& px, std::vector<std::uint16_t>& z, vertex_caches& vc) {
+    const int w = s.cfg.width, h = s.cfg.height;
+    if (band_lines <= 0) {
+        framebuffer<rgb565> fb(px.data(), w, h);
+        depth_buffer depth(z.data(), w, h);
+        for (int y = 0; y < h; ++y) fb.fill_span(0, y, w, rgb565{});
+        depth.clear();
+        return draw_mode(s, s.cfg, mp, fb, &depth, vc);
+    }
+    return render_bands<rgb565>(
+        w, h, band_lines, px.data(), z.data(),
+        [&](framebuffer<rgb565>& b, depth_buffer* d) {
+            for (int y = b.bounds().y0; y < b.bounds().y1; ++y) b.fill_span(0, y, w, rgb565{});
+            draw_config cfg = s.cfg;
+            cfg.raster.clip = b.bounds();
+            return draw_mode(s, cfg, mp, b, d, vc);
+        },
+        [](const framebuffer<rgb565>&) { return status::ok; });
+}
+
+void frame565(benchmark::State& state, const std::string& scene, shading_mode mode, int band_lines) {
+    host_mesh mesh;
+    std::string err;
+    scene_setup s;
+    scene_params sp{};
+    sp.point_light = false;
+    if (!make_scene_mesh(scene, 1, mesh, err) || !make_scene_setup(mesh, sp, s, err)) {
+        state.SkipWithError(err.c_str());
+        return;
+    }
+    mode_params mp{};
+    mp.mode = mode;
+    std::vector<rgb565> px(std::size_t(s.cfg.width) * std::size_t(s.cfg.height));
+    std::vector<std::uint16_t> z(px.size());
+    vertex_caches vc(s.mesh.vertex_count);
+    for (auto _ : state) {
+        if (sim_frame(s, mp, band_lines, px, z, vc) != status::ok) state.SkipWithError("draw failed");
+        benchmark::DoNotOptimize(px.data());
+    }
+}
+
+const bool registered = [] {
+    const char* fixed = std::getenv("Q3D_BENCH_ITERATIONS");
+    const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
+    const std::pair<const char*, shading_mode> modes[] = {{"flat", shading_mode::flat},
+                                                          {"gouraud", shading_mode::gouraud},
+                                                          {"phong", shading_mode::phong}};
+    const std::pair<const char*, int> bands[] = {{"full", 0}, {"H16", 16}, {"H8", 8}};
+    for (const char* scene : {"bunny", "teapot"})
+        for (const auto& m : modes)
+            for (const auto& b : bands) {
+                const std::string name = std::string("frame565/") + scene + "/" + m.first + "/" + b.first;
+                auto* r = benchmark::RegisterBenchmark(
+                    name.c_str(), [scene = std::string(scene), mode = m.second, lines = b.second](
+                                      benchmark::State& st) { frame565(st, scene, mode, lines); });
+                if (iterations > 0) r->Iterations(iterations);
+                r->Unit(benchmark::kMillisecond);
+            }
+    return true;
+}();
 
 } // namespace
 
