@@ -88,17 +88,65 @@ BENCHMARK_CAPTURE(BM_scene, teapot, "teapot");
 BENCHMARK_CAPTURE(BM_scene, sphere, "sphere");
 BENCHMARK_CAPTURE(BM_scene, fan, "fan");
 
-// One frame: clear, draw (in bands of band_lines rows when > 0). Not inlined, so callgrind can
-// collect exactly this function (--toggle-collect='*sim_frame*').
-[[gnu::noinline]] status sim_frame(const scene_setup& s, const mode_params& mp, int band_lines,
-                                   std::vector<rgb565>& px, std::vector<std::uint16_t>& z, vertex_caches& vc) {
+// The issue-9 frame's lib/ buffers: frame vertices per varying count and the band lists
+// (band_frame.hpp), sized for one mesh and band height.
+struct frame_memory {
+    std::vector<frame_vertex<0>> v0;
+    std::vector<frame_vertex<3>> v3;
+    std::vector<frame_vertex<6>> v6;
+    std::vector<std::uint16_t> bins;
+    band_frame<0> b0;
+    band_frame<3> b3;
+    band_frame<6> b6;
+    frame_memory(const mesh& m, int band_lines, int bands)
+        : v0(m.vertex_count), v3(m.vertex_count), v6(m.vertex_count),
+          bins(band_lines > 0 ? band_bin_entries(m.triangle_count, bands) : 0) {
+        std::uint16_t* lists = bins.empty() ? nullptr : bins.data();
+        b0 = {v0.data(), lists, band_lines, bands};
+        b3 = {v3.data(), lists, band_lines, bands};
+        b6 = {v6.data(), lists, band_lines, bands};
+    }
+    template <int NV>
+    band_frame<NV>* get() {
+        if constexpr (NV == 0) return &b0;
+        else if constexpr (NV == 3) return &b3;
+        else return &b6;
+    }
+};
+
+// draw_mode (host_sim/render/draw_modes.hpp) with the frame buffers instead of clip_vertex caches.
+template <class Target>
+status draw_frame_mode(const scene_setup& s, const draw_config& cfg, shading_mode mode, Target& t, depth_buffer* d,
+                       frame_memory& fm) {
+    return shade::with_features(s.lt.features, [&](auto f) -> status {
+        constexpr unsigned F = decltype(f)::value;
+        constexpr int NV = shade::smooth_varyings<F>;
+        switch (mode) {
+        case shading_mode::flat: return shade::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, fm.get<0>());
+        case shading_mode::gouraud: return shade::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, fm.get<3>());
+        case shading_mode::phong: return shade::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, fm.get<NV>());
+        default: return status::bad_argument;
+        }
+    });
+}
+
+// One frame: clear, draw (in bands of band_lines rows when > 0), through today's clip_vertex caches
+// (fm == nullptr) or the frame buffers. Not inlined, so callgrind can collect exactly this function
+// (--toggle-collect='*sim_frame*').
+[[gnu::noinline]] status sim_frame(const scene_setup& s, shading_mode mode, int band_lines, std::vector<rgb565>& px,
+                                   std::vector<std::uint16_t>& z, vertex_caches& vc, frame_memory* fm) {
     const int w = s.cfg.width, h = s.cfg.height;
+    mode_params mp{};
+    mp.mode = mode;
+    const auto draw = [&](framebuffer<rgb565>& t, depth_buffer* d, const draw_config& cfg) {
+        return fm != nullptr ? draw_frame_mode(s, cfg, mode, t, d, *fm) : draw_mode(s, cfg, mp, t, d, vc);
+    };
     if (band_lines <= 0) {
         framebuffer<rgb565> fb(px.data(), w, h);
         depth_buffer depth(z.data(), w, h);
         for (int y = 0; y < h; ++y) fb.fill_span(0, y, w, rgb565{});
         depth.clear();
-        return draw_mode(s, s.cfg, mp, fb, &depth, vc);
+        return draw(fb, &depth, s.cfg);
     }
     return render_bands<rgb565>(
         w, h, band_lines, px.data(), z.data(),
@@ -106,12 +154,12 @@ BENCHMARK_CAPTURE(BM_scene, fan, "fan");
             for (int y = b.bounds().y0; y < b.bounds().y1; ++y) b.fill_span(0, y, w, rgb565{});
             draw_config cfg = s.cfg;
             cfg.raster.clip = b.bounds();
-            return draw_mode(s, cfg, mp, b, d, vc);
+            return draw(b, d, cfg);
         },
         [](const framebuffer<rgb565>&) { return status::ok; });
 }
 
-void frame565(benchmark::State& state, const std::string& scene, shading_mode mode, int band_lines) {
+void frame565(benchmark::State& state, const std::string& scene, shading_mode mode, int band_lines, bool cached) {
     host_mesh mesh;
     std::string err;
     scene_setup s;
@@ -121,17 +169,27 @@ void frame565(benchmark::State& state, const std::string& scene, shading_mode mo
         state.SkipWithError(err.c_str());
         return;
     }
-    mode_params mp{};
-    mp.mode = mode;
     std::vector<rgb565> px(std::size_t(s.cfg.width) * std::size_t(s.cfg.height));
     std::vector<std::uint16_t> z(px.size());
     vertex_caches vc(s.mesh.vertex_count);
+    const int bands = band_lines > 0 ? (s.cfg.height + band_lines - 1) / band_lines : 0;
+    frame_memory fm(s.mesh, band_lines, bands);
     for (auto _ : state) {
-        if (sim_frame(s, mp, band_lines, px, z, vc) != status::ok) state.SkipWithError("draw failed");
+        if (sim_frame(s, mode, band_lines, px, z, vc, cached ? nullptr : &fm) != status::ok)
+            state.SkipWithError("draw failed");
         benchmark::DoNotOptimize(px.data());
     }
+    // The geometry memory of this configuration (band.hpp's band_frame_bytes), for docs/performance.md.
+    const int nv = mode == shading_mode::flat ? 0 : 3;
+    state.counters["vertices"] = double(s.mesh.vertex_count);
+    state.counters["triangles"] = double(s.mesh.triangle_count);
+    state.counters["geometry_bytes"] =
+        double(nv == 0 ? band_frame_bytes<0>(s.mesh.vertex_count, s.mesh.triangle_count, bands)
+                       : band_frame_bytes<3>(s.mesh.vertex_count, s.mesh.triangle_count, bands));
 }
 
+// frame565/<scene>/<mode>/<full|H16|H8>: with the frame buffers (geometry once per frame);
+// frame565_cache/...: today's clip_vertex caches (every band redoes the whole geometry).
 const bool registered = [] {
     const char* fixed = std::getenv("Q3D_BENCH_ITERATIONS");
     const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
@@ -139,16 +197,18 @@ const bool registered = [] {
                                                           {"gouraud", shading_mode::gouraud},
                                                           {"phong", shading_mode::phong}};
     const std::pair<const char*, int> bands[] = {{"full", 0}, {"H16", 16}, {"H8", 8}};
-    for (const char* scene : {"bunny", "teapot"})
-        for (const auto& m : modes)
-            for (const auto& b : bands) {
-                const std::string name = std::string("frame565/") + scene + "/" + m.first + "/" + b.first;
-                auto* r = benchmark::RegisterBenchmark(
-                    name.c_str(), [scene = std::string(scene), mode = m.second, lines = b.second](
-                                      benchmark::State& st) { frame565(st, scene, mode, lines); });
-                if (iterations > 0) r->Iterations(iterations);
-                r->Unit(benchmark::kMillisecond);
-            }
+    for (const bool cached : {false, true})
+        for (const char* scene : {"bunny", "teapot"})
+            for (const auto& m : modes)
+                for (const auto& b : bands) {
+                    const std::string name = std::string(cached ? "frame565_cache/" : "frame565/") + scene + "/" +
+                                             m.first + "/" + b.first;
+                    auto* r = benchmark::RegisterBenchmark(
+                        name.c_str(), [scene = std::string(scene), mode = m.second, lines = b.second,
+                                       cached](benchmark::State& st) { frame565(st, scene, mode, lines, cached); });
+                    if (iterations > 0) r->Iterations(iterations);
+                    r->Unit(benchmark::kMillisecond);
+                }
     return true;
 }();
 

@@ -10,15 +10,6 @@
 
 using namespace q3d;
 
-TEST(GeometryWide, FloorDivAndRoundDiv) {
-    for (std::int64_t n = -50; n <= 50; ++n)
-        for (std::int64_t d = 1; d <= 9; ++d) {
-            EXPECT_EQ(geo::floor_div(n, d), static_cast<std::int64_t>(std::floor(double(n) / double(d))));
-            EXPECT_EQ(geo::div_round(n, d), static_cast<std::int64_t>(std::floor(double(n) / double(d) + 0.5)))
-                << n << "/" << d;
-        }
-}
-
 TEST(GeometryWide, NormalizeWideWithinOneLsb) {
     const std::uint32_t seed = geo_test::seed("GeometryWide.NormalizeWide");
     std::mt19937_64 rng(seed);

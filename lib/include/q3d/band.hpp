@@ -15,11 +15,19 @@
 //
 // Memory (caller-owned): color_band holds width * band_lines pixels, depth_band width * band_lines
 // uint16_t. RAM per frame size and H: docs/performance.md.
+//
+// Bands nearly free: without more memory every band re-runs the whole draw (vertex stage, every
+// triangle's set-up or reject). Give the draw inside `draw` a band_frame (geometry/band_frame.hpp:
+// mesh.vertex_count frame_vertex entries + band_bin_entries(triangle_count, bands) uint16) and the
+// first band runs the vertex stage once and bins the triangles by the first band they touch; every
+// band then draws only its own triangles, bit-identical to the full frame. band_frame_bytes below is
+// its RAM; docs/performance.md ("Vertex stage and bands") has the figures.
 // Errors: bad_argument for non-positive sizes or a null color_band. Never allocates.
 #pragma once
 #include <cstdint>
 
 #include "q3d/depth.hpp"
+#include "q3d/geometry/band_frame.hpp"
 #include "q3d/status.hpp"
 #include "q3d/target.hpp"
 
@@ -30,6 +38,14 @@ template <class Format>
 [[nodiscard]] constexpr long band_bytes(int width, int band_lines, bool with_depth) {
     const long px = static_cast<long>(width) * band_lines;
     return px * static_cast<long>(sizeof(Format)) + (with_depth ? px * 2 : 0);
+}
+
+// Bytes of a band_frame<NV> for a mesh of vertex_count vertices and triangle_count triangles in
+// `bands` bands (bands = 0: the frame_vertex array alone, geometry once per vertex in a full frame).
+template <int NV>
+[[nodiscard]] constexpr long band_frame_bytes(std::uint32_t vertex_count, std::uint32_t triangle_count, int bands) {
+    return static_cast<long>(vertex_count * sizeof(frame_vertex<NV>)) +
+           (bands > 0 ? static_cast<long>(band_bin_entries(triangle_count, bands) * sizeof(std::uint16_t)) : 0);
 }
 
 template <class Format, class DrawFn, class BandFn>

@@ -79,7 +79,7 @@ template <int NV>
         span >>= excess;
         if (span == 0) span = 1;
     }
-    std::int64_t t = div_round(d_in * (std::int64_t(1) << 30), span);
+    std::int64_t t = round_half_up_div(d_in * (std::int64_t(1) << 30), span);
     if (t > (std::int64_t(1) << 30)) t = std::int64_t(1) << 30;
     if (t < 0) t = 0;
     clip_vertex<NV> r{};

@@ -1,6 +1,16 @@
 // q3d/geometry/pipeline.hpp - the mesh draw loop: vertex stage, clip, project, cull, rasterize.
 //
-//   status s = q3d::draw_indexed<NV>(mesh, cfg, vertex, triangle, span, cache);
+//   status s = q3d::draw_indexed<NV>(mesh, cfg, vertex, triangle, span, memory);
+//
+// memory picks how much of the geometry is done once (all three give bit-identical images):
+//   clip_vertex<NV>* cache (or none)   vertex() per corner, or once per vertex into the cache; outcode
+//                                      and projection per corner (today's loop);
+//   frame_vertex<NV>* vertices         geometry once per vertex (frame_vertex.hpp): vertex(), outcode
+//                                      and projection per vertex; a triangle no plane cuts is culled on
+//                                      the cached screen positions and rasterized without a division;
+//   band_frame<NV>* bands              the same, once per banded frame, and each band draws only the
+//                                      triangles binned to the bands it can reach (band_frame.hpp).
+// (A literal nullptr is ambiguous between them: leave the argument out, or cast.)
 //
 // Hooks (any callables; the shading code supplies them):
 //   vertex(std::uint32_t i) -> clip_vertex<NV>
@@ -9,7 +19,9 @@
 //   triangle(std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const clip_vertex<NV>* v) -> bool
 //       Once per triangle that is not trivially outside the view volume (all three vertices outside one
 //       plane), before clipping and culling; v[0..3) are its three vertices. Per-triangle setup (a flat
-//       colour, the adaptive segment size k) goes here; returning false skips the triangle.
+//       colour, the adaptive segment size k) goes here; returning false skips the triangle. With
+//       frame_vertex / band_frame memory a triangle no plane cuts is culled first (the hook is not
+//       called for what is not drawn), and in bands the hook runs once per band the triangle reaches.
 //       accept_all is the hook that does nothing.
 //   span(const span<NV>&)
 //       The span shader (raster/span.hpp), called by the rasterizer for every covered row segment,
@@ -28,9 +40,9 @@
 //
 // Vertex cache: with `cache` (caller-owned, m.vertex_count entries, sizeof(clip_vertex<NV>) = 16 + 4*NV
 // bytes each) every vertex is transformed exactly once, in index order, before any triangle; without it
-// (nullptr) vertex() runs for every triangle corner: 3 * triangle_count calls, about 6x the work on a
-// closed mesh (T ~ 2V), but no RAM. The cache costs 24 bytes a vertex at NV = 2 (a 1000-vertex mesh:
-// 24 KB), so on small MCUs the no-cache path is the one that fits.
+// vertex() runs for every triangle corner: 3 * triangle_count calls, about 6x the work on a closed mesh
+// (T ~ 2V), but no RAM. frame_vertex memory costs 28 + 4*NV bytes a vertex (rounded up to 4) and also
+// saves every per-corner outcode and projection; RAM per option: docs/performance.md ("Vertex stage").
 //
 // Errors (nothing is drawn): status::bad_argument for null indices with triangles, more than 65536
 // vertices, an index >= vertex_count, a non-positive viewport or a sub_bits the rasterizer rejects;
@@ -41,13 +53,13 @@
 // work is the rasterizer's and the span shader's (32-bit only).
 // Stack: the clip polygons and projected vertices live on the stack: draw_indexed<2> takes 1240 bytes
 // on a Cortex-M0+ (arm-none-eabi-g++ -Os -fstack-usage), plus 400 for rasterize_triangle.
-// Measured on the host (bench/bench_geometry.cpp, callgrind, 24x48 sphere of 2304 triangles at 240x240,
-// a span sink that only counts): about 1480 instructions per mesh triangle without a cache, 1210 with
-// one (half the triangles culled); a vertex transform is about 110 instructions.
+// Measured (x86-64, callgrind): bench_sim's issue-9 frame and bench_geometry, docs/performance.md.
 #pragma once
 #include <cstdint>
 
+#include "q3d/geometry/band_frame.hpp"
 #include "q3d/geometry/clip.hpp"
+#include "q3d/geometry/frame_vertex.hpp"
 #include "q3d/geometry/transform.hpp"
 #include "q3d/geometry/triangulate.hpp"
 #include "q3d/geometry/vertex.hpp"
@@ -109,47 +121,136 @@ template <int NV, class SpanFn>
 
 } // namespace geo
 
+namespace geo {
+
+// The per-draw state: the checked viewport and guard band, the clip rectangle, the planes.
+struct draw_setup {
+    vertex_stage vs;
+    raster_config rc;
+    clip_planes planes;
+};
+
+// Validation and per-draw constants. `empty` is set when the clip rectangle misses the viewport.
+[[nodiscard]] inline status make_draw_setup(const mesh& m, const draw_config& cfg, draw_setup& out, bool& empty) {
+    status s = validate_indices(m);
+    if (s != status::ok) return s;
+    out.vs.vp = viewport{cfg.viewport_x, cfg.viewport_y, cfg.width, cfg.height};
+    out.vs.sub_bits = cfg.raster.sub_bits;
+    s = make_guard_band(cfg.raster.sub_bits, out.vs.vp, out.vs.guard);
+    if (s != status::ok) return s;
+    out.rc = cfg.raster;
+    out.rc.clip = intersect(out.rc.clip, out.vs.vp.bounds());
+    out.planes = view_volume_planes(out.vs.vp, out.vs.guard);
+    empty = out.rc.clip.empty();
+    return status::ok;
+}
+
+// Steps 2-5 for a triangle from its clip vertices tri[0..3) and their outcodes.
+template <int NV, class TriangleFn, class SpanFn>
+[[nodiscard]] status draw_clip_triangle(const std::uint16_t* idx, const clip_vertex<NV>* tri, const unsigned* code,
+                                        const draw_setup& ds, TriangleFn& triangle, SpanFn& span) {
+    if ((code[0] & code[1] & code[2]) != 0) return status::ok;
+    if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]), tri)) return status::ok;
+    const unsigned cut = code[0] | code[1] | code[2];
+    if (cut == 0) return draw_polygon(tri, 3, ds.vs.vp, ds.rc, span);
+    clip_vertex<NV> poly[max_clip_capacity]{};
+    const int n = clip_triangle(tri[0], tri[1], tri[2], ds.planes, cut, poly);
+    return n < 3 ? status::ok : draw_polygon(poly, n, ds.vs.vp, ds.rc, span);
+}
+
+// Steps 2-5 for a triangle of prepared vertices. No plane cuts it: cull on the cached screen positions
+// first (the same area, so the same decision, as draw_polygon's), then the hook, then the rasterizer;
+// no division. Otherwise the clip path above, from the cached clip vertices and codes.
+template <int NV, class TriangleFn, class SpanFn>
+[[nodiscard]] status draw_frame_triangle(const std::uint16_t* idx, const frame_vertex<NV>* fv, const draw_setup& ds,
+                                         TriangleFn& triangle, SpanFn& span) {
+    const frame_vertex<NV>&a = fv[idx[0]], &b = fv[idx[1]], &c = fv[idx[2]];
+    const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};
+    if (((a.code | b.code | c.code) & code_planes) != 0) {
+        const unsigned code[3] = {a.code & 0x3Fu, b.code & 0x3Fu, c.code & 0x3Fu};  // code_planes
+        return draw_clip_triangle(idx, tri, code, ds, triangle, span);
+    }
+    if ((a.code | b.code | c.code) != 0) return status::ok;  // a vertex at W = 0: not drawn
+    const screen_vertex<NV> sa = screen_of(a), sb = screen_of(b), sc = screen_of(c);
+    bool front = false;
+    if (!faces_drawn(sa, sb, sc, ds.rc.cull, front)) return status::ok;
+    if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]), tri)) return status::ok;
+    raster_config fan = ds.rc;
+    fan.cull = front ? cull_mode::back : cull_mode::front;
+    return rasterize_triangle(sa, sb, sc, fan, span);
+}
+
+} // namespace geo
+
+// Today's loop: the vertex hook per corner, or through a clip_vertex cache.
 template <int NV, class VertexFn, class TriangleFn, class SpanFn>
 [[nodiscard]] status draw_indexed(const mesh& m, const draw_config& cfg, VertexFn&& vertex, TriangleFn&& triangle,
                                   SpanFn&& span, clip_vertex<NV>* cache = nullptr) {
-    status s = validate_indices(m);
-    if (s != status::ok) return s;
-    const viewport vp{cfg.viewport_x, cfg.viewport_y, cfg.width, cfg.height};
-    guard_band g{};
-    s = make_guard_band(cfg.raster.sub_bits, vp, g);
-    if (s != status::ok) return s;
-    raster_config rc = cfg.raster;
-    rc.clip = intersect(rc.clip, vp.bounds());
-    if (rc.clip.empty()) return status::ok;
-    const clip_planes planes = view_volume_planes(vp, g);
-
+    geo::draw_setup ds{};
+    bool empty = false;
+    const status s = geo::make_draw_setup(m, cfg, ds, empty);
+    if (s != status::ok || empty) return s;
     if (cache != nullptr)
         for (std::uint32_t i = 0; i < m.vertex_count; ++i) cache[i] = vertex(i);
-
-    clip_vertex<NV> poly[max_clip_capacity]{};
     for (std::uint32_t t = 0; t < m.triangle_count; ++t) {
         const std::uint16_t* idx = m.indices + 3 * static_cast<std::size_t>(t);
         clip_vertex<NV> tri[3];
-        for (int k = 0; k < 3; ++k) tri[k] = cache != nullptr ? cache[idx[k]] : vertex(std::uint32_t(idx[k]));
-        const unsigned c0 = outcode(planes, tri[0].pos), c1 = outcode(planes, tri[1].pos),
-                       c2 = outcode(planes, tri[2].pos);
-        if ((c0 & c1 & c2) != 0) continue;
-        if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]),
-                      static_cast<const clip_vertex<NV>*>(tri)))
-            continue;
-        int n = 3;
-        if ((c0 | c1 | c2) != 0) {
-            n = clip_triangle(tri[0], tri[1], tri[2], planes, c0 | c1 | c2, poly);
-        } else {
-            poly[0] = tri[0];
-            poly[1] = tri[1];
-            poly[2] = tri[2];
+        unsigned code[3];
+        for (int k = 0; k < 3; ++k) {
+            tri[k] = cache != nullptr ? cache[idx[k]] : vertex(std::uint32_t(idx[k]));
+            code[k] = view_outcode(ds.vs.vp, ds.vs.guard, tri[k].pos);
         }
-        if (n < 3) continue;
-        s = geo::draw_polygon(poly, n, vp, rc, span);
-        if (s != status::ok) return s;
+        const status st = geo::draw_clip_triangle(idx, static_cast<const clip_vertex<NV>*>(tri), code, ds, triangle, span);
+        if (st != status::ok) return st;
     }
     return status::ok;
+}
+
+// Geometry once per vertex: the vertex stage, outcodes and projections into `vertices` (frame_vertex.hpp,
+// m.vertex_count entries), then every triangle from them. nullptr: the loop above without a cache.
+template <int NV, class VertexFn, class TriangleFn, class SpanFn>
+[[nodiscard]] status draw_indexed(const mesh& m, const draw_config& cfg, VertexFn&& vertex, TriangleFn&& triangle,
+                                  SpanFn&& span, frame_vertex<NV>* vertices) {
+    if (vertices == nullptr) return draw_indexed<NV>(m, cfg, vertex, triangle, span, static_cast<clip_vertex<NV>*>(nullptr));
+    geo::draw_setup ds{};
+    bool empty = false;
+    const status s = geo::make_draw_setup(m, cfg, ds, empty);
+    if (s != status::ok || empty) return s;
+    prepare_vertices(m, ds.vs, vertex, vertices);
+    for (std::uint32_t t = 0; t < m.triangle_count; ++t) {
+        const status st =
+            geo::draw_frame_triangle(m.indices + 3 * static_cast<std::size_t>(t), vertices, ds, triangle, span);
+        if (st != status::ok) return st;
+    }
+    return status::ok;
+}
+
+// One band of a banded frame (band_frame.hpp): the vertex pass and the binning on the frame's first
+// band, then only this band's triangles. cfg.raster.clip is the band. Without bins, the frame_vertex
+// loop above; without vertices (or bf == nullptr), the loop without a cache.
+template <int NV, class VertexFn, class TriangleFn, class SpanFn>
+[[nodiscard]] status draw_indexed(const mesh& m, const draw_config& cfg, VertexFn&& vertex, TriangleFn&& triangle,
+                                  SpanFn&& span, band_frame<NV>* bf) {
+    if (bf == nullptr || bf->vertices == nullptr)
+        return draw_indexed<NV>(m, cfg, vertex, triangle, span, static_cast<clip_vertex<NV>*>(nullptr));
+    if (bf->bins == nullptr) return draw_indexed<NV>(m, cfg, vertex, triangle, span, bf->vertices);
+    if (bf->band_lines <= 0 || bf->bands <= 0 || m.triangle_count > 65535u) return status::bad_argument;
+    geo::draw_setup ds{};
+    bool empty = false;
+    status s = geo::make_draw_setup(m, cfg, ds, empty);
+    if (s != status::ok || empty) return s;
+    const geo::bin_lists bl = geo::bin_layout(bf->bins, m.triangle_count, bf->bands);
+    const int y0 = cfg.raster.clip.y0 > 0 ? cfg.raster.clip.y0 : 0;
+    const int band = y0 / bf->band_lines;
+    if (bf->last_band < 0 || band <= bf->last_band) {
+        prepare_vertices(m, ds.vs, vertex, bf->vertices);
+        geo::bin_triangles(m, bf->vertices, ds.rc.cull, ds.vs.sub_bits, bf->band_lines, bf->bands, bl);
+    }
+    bf->last_band = band;
+    return geo::walk_band(m, bf->vertices, ds.vs.sub_bits, bf->band_lines, bf->bands, bl, ds.rc.clip.y0,
+                          ds.rc.clip.y1, [&](const std::uint16_t* idx) {
+                              return geo::draw_frame_triangle(idx, bf->vertices, ds, triangle, span);
+                          });
 }
 
 } // namespace q3d

@@ -13,7 +13,8 @@
 // absurdly distant vertex is pinned to the edge of the range, never wrapped to the other side.
 // Measured (tests/geometry/test_transform.cpp, 10^5 seeded random matrices and positions): within
 // 0.5 LSB of the exact product, i.e. correctly rounded.
-// Cost: 12 multiplies of 32x16 -> 64 bits per vertex (per-vertex work; never per pixel).
+// Cost: 12 multiplies of 32x16 -> 64 bits per vertex (per-vertex work; never per pixel); on ARMv6-M
+// each is two 32-bit MULS (wide.hpp's dot_32x16), not a __aeabi_lmul call.
 #pragma once
 #include <cstdint>
 
@@ -59,9 +60,8 @@ struct draw_transform {
     std::int32_t out[4]{};
     for (int i = 0; i < 4; ++i) {
         // q16_16 * q2_14 has 30 fraction bits; the translation column is lifted to match.
-        const std::int64_t s = std::int64_t(m.m[i][0].raw()) * p[0] + std::int64_t(m.m[i][1].raw()) * p[1] +
-                               std::int64_t(m.m[i][2].raw()) * p[2] +
-                               std::int64_t(m.m[i][3].raw()) * (std::int64_t(1) << 14);
+        const std::int32_t row[3] = {m.m[i][0].raw(), m.m[i][1].raw(), m.m[i][2].raw()};
+        const std::int64_t s = geo::dot_32x16(row, p) + std::int64_t(m.m[i][3].raw()) * (std::int64_t(1) << 14);
         out[i] = geo::sat32(detail::shr_round(s, 14));
     }
     return {q16_16::from_raw(out[0]), q16_16::from_raw(out[1]), q16_16::from_raw(out[2]), q16_16::from_raw(out[3])};

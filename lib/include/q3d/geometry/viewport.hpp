@@ -78,25 +78,59 @@ struct guard_band {
     return p;
 }
 
-// Perspective divide and viewport mapping of one clipped vertex. Returns false when W <= 0 (only a
-// degenerate input reaches that after clipping: then the polygon is not drawn).
-template <int NV>
-[[nodiscard]] constexpr bool project_vertex(const clip_vertex<NV>& c, const viewport& vp, int sub_bits,
-                                            screen_vertex<NV>& out) {
-    const std::int64_t w = c.pos.w.raw();
+// outcode(view_volume_planes(vp, g), v), the same bits, from 4 products instead of 24 (the planes'
+// zero coefficients skipped): the per-vertex outcode of the draw loop.
+[[nodiscard]] constexpr unsigned view_outcode(const viewport& vp, const guard_band& g, const vec4_16& v) {
+    const std::int64_t x = std::int64_t(vp.width) * v.x.raw(), y = std::int64_t(vp.height) * v.y.raw();
+    const std::int64_t kw = std::int64_t(g.kx) * v.w.raw(), hw = std::int64_t(g.ky) * v.w.raw();
+    const std::int64_t z = v.z.raw(), w = v.w.raw();
+    return unsigned(z < 0) | unsigned(w - z < 0) << 1 | unsigned(x + kw < 0) << 2 | unsigned(kw - x < 0) << 3 |
+           unsigned(y + hw < 0) << 4 | unsigned(hw - y < 0) << 5;
+}
+
+// A vertex position in subpixel units and its depth (the projection of project_vertex).
+struct screen_position {
+    std::int32_t x = 0, y = 0;
+    std::uint16_t z = 0;
+};
+
+// Perspective divide and viewport mapping of one clip-space position. Returns false when W <= 0 (only
+// a degenerate input reaches that after clipping: then the polygon is not drawn).
+[[nodiscard]] constexpr bool project_position(const vec4_16& p, const viewport& vp, int sub_bits,
+                                              screen_position& out) {
+    const std::int64_t w = p.w.raw();
     if (w <= 0) return false;
     const std::int64_t S = std::int64_t(1) << sub_bits;
     // |W +- X| < 2^33, width * S < 2^22: products < 2^55.
-    const std::int64_t sx = std::int64_t(vp.x) * S + geo::div_round((w + c.pos.x.raw()) * (vp.width * S), 2 * w);
-    const std::int64_t sy = std::int64_t(vp.y) * S + geo::div_round((w - c.pos.y.raw()) * (vp.height * S), 2 * w);
-    std::int64_t z = geo::div_round(std::int64_t(c.pos.z.raw()) * 65535, w);
+    const std::int64_t sx = std::int64_t(vp.x) * S + round_half_up_div((w + p.x.raw()) * (vp.width * S), 2 * w);
+    const std::int64_t sy = std::int64_t(vp.y) * S + round_half_up_div((w - p.y.raw()) * (vp.height * S), 2 * w);
+    std::int64_t z = round_half_up_div(std::int64_t(p.z.raw()) * 65535, w);
     z = z < 0 ? 0 : (z > 65535 ? 65535 : z);
     const std::int64_t lim = max_vertex_raw(sub_bits);
     out.x = static_cast<std::int32_t>(sx < -lim ? -lim : (sx > lim ? lim : sx));
     out.y = static_cast<std::int32_t>(sy < -lim ? -lim : (sy > lim ? lim : sy));
     out.z = static_cast<std::uint16_t>(z);
-    for (int k = 0; k < NV; ++k) out.v[k] = c.v[k];
-    if constexpr (NV == 0) out.v[0] = 0;
+    return true;
+}
+
+// A screen vertex from its projected position and varyings.
+template <int NV>
+[[nodiscard]] constexpr screen_vertex<NV> make_screen_vertex(const screen_position& p, const std::int32_t* v) {
+    screen_vertex<NV> out{};
+    out.x = p.x;
+    out.y = p.y;
+    out.z = p.z;
+    for (int k = 0; k < NV; ++k) out.v[k] = v[k];
+    return out;
+}
+
+// Perspective divide and viewport mapping of one clipped vertex (project_position plus the varyings).
+template <int NV>
+[[nodiscard]] constexpr bool project_vertex(const clip_vertex<NV>& c, const viewport& vp, int sub_bits,
+                                            screen_vertex<NV>& out) {
+    screen_position p{};
+    if (!project_position(c.pos, vp, sub_bits, p)) return false;
+    out = make_screen_vertex<NV>(p, c.v);
     return true;
 }
 

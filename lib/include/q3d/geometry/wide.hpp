@@ -1,24 +1,45 @@
 // q3d/geometry/wide.hpp - 64-bit integer helpers of the geometry stage (per-draw, per-vertex and
 // per-triangle work only; none of this runs per pixel).
 //
-// All functions are constexpr, exact and free of undefined behaviour for the documented ranges.
+// All functions are constexpr, exact and free of undefined behaviour for the documented ranges. The
+// divisions with a rounding are math/intdiv.hpp's (round_half_up_div: nearest, ties toward +infinity).
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
 
 namespace q3d::geo {
 
-// floor(n / d) for d > 0 (C++ division truncates toward zero; this rounds toward -infinity).
-[[nodiscard]] constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-    const std::int64_t q = n / d;
-    return (n % d != 0 && n < 0) ? q - 1 : q;
+// Whether the target has a 32x32 -> 64-bit multiply instruction. ARMv6-M (Cortex-M0/M0+) has none and
+// calls __aeabi_lmul for every 64-bit product; there the products below are split into 16-bit halves
+// (32-bit MULS only). Both forms are exact, so this picks speed, never a result.
+#if defined(__ARM_ARCH_6M__)
+inline constexpr bool has_long_multiply = false;
+#else
+inline constexpr bool has_long_multiply = true;
+#endif
+
+// a0*b0 + a1*b1 + a2*b2 exactly (|result| < 2^49) from 32-bit products only: each a = hi * 2^16 + lo
+// (hi signed, lo in [0, 2^16)), |hi * b| <= 2^30 and |lo * b| < 2^31 fit int32; the sums are int64
+// (3 * 2^30 overflows int32). The form ARMv6-M uses; tests/geometry/test_wide.cpp checks it on the host.
+[[nodiscard]] constexpr std::int64_t dot_32x16_split(const std::int32_t a[3], const std::int16_t b[3]) {
+    std::int64_t hi = 0, lo = 0;
+    for (int i = 0; i < 3; ++i) {
+        hi += std::int64_t((a[i] >> 16) * b[i]);  // arithmetic shift (GCC and Clang; C++20 semantics)
+        lo += std::int64_t(static_cast<std::int32_t>(static_cast<std::uint32_t>(a[i]) & 0xFFFFu) * b[i]);
+    }
+    return hi * 65536 + lo;
 }
 
-// n / d rounded to nearest, ties toward +infinity, for d > 0 and |n| + d/2 < 2^63: floor((n + d/2) / d)
-// (for odd d no tie exists, and floor((n + (d-1)/2) / d) is still the nearest integer).
-[[nodiscard]] constexpr std::int64_t div_round(std::int64_t n, std::int64_t d) {
-    return floor_div(n + d / 2, d);
+// The same dot product: the dot product of a q16_16 matrix row with a q2_14 vector, the per-vertex
+// product of transform.hpp and shade/vertex.hpp.
+[[nodiscard]] constexpr std::int64_t dot_32x16(const std::int32_t a[3], const std::int16_t b[3]) {
+    if constexpr (has_long_multiply) {
+        return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
+    } else {
+        return dot_32x16_split(a, b);
+    }
 }
 
 // Number of significant bits of |v| (0 for 0). |v| < 2^63.
@@ -59,7 +80,7 @@ namespace q3d::geo {
     if (len_x2 == 0) return false;
     for (int i = 0; i < 3; ++i) {
         // c * 2^F / len = (c * 2^(F+1)) / (2 len); |c| < 2^30, F <= 30 -> |numerator| < 2^61.
-        out[i] = static_cast<std::int32_t>(div_round(c[i] * (std::int64_t(1) << (frac_bits + 1)),
+        out[i] = static_cast<std::int32_t>(round_half_up_div(c[i] * (std::int64_t(1) << (frac_bits + 1)),
                                                      static_cast<std::int64_t>(len_x2)));
     }
     return true;

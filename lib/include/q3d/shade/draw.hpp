@@ -8,8 +8,10 @@
 // feature bit set that the lighting does not need only costs time; one missing gives wrong light
 // (point lights ignored, the viewer taken at infinity), never undefined behaviour.
 // depth: nullptr with Depth = no_depth, else a depth_buffer covering the target's rows.
-// cache: optional, mesh.vertex_count entries of clip_vertex<NV> (pipeline.hpp), NV as the mode needs:
-//   flat 0, gouraud 3, smooth modes smooth_varyings<Features> (3 or 6).
+// cache: optional, NV as the mode needs (flat 0, gouraud 3, smooth modes smooth_varyings<Features>, 3 or 6):
+//   clip_vertex<NV>[mesh.vertex_count] (a vertex cache), frame_vertex<NV>[mesh.vertex_count] (geometry
+//   once per vertex: outcodes and projections too) or a band_frame<NV> (banded frames, band_frame.hpp);
+//   see pipeline.hpp. Omit it (or pass a typed null pointer) for no cache.
 // spec: the specular_table, or no_specular{} for flat and gouraud without feature_specular.
 // Each function exists separately, so firmware that calls draw_gouraud alone links no Phong code:
 //   shade::draw_gouraud<0>(mesh, st, cfg, lighting, shade::no_specular{}, fb, (no_depth*)nullptr)
@@ -27,49 +29,52 @@
 
 namespace q3d::shade {
 
-template <unsigned Features, class Target, class Depth, int MaxLights, class Spec>
+template <unsigned Features, class Target, class Depth, int MaxLights, class Spec, class Vertices = clip_vertex<0>>
 [[nodiscard]] status draw_flat(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
-                               clip_vertex<0>* cache = nullptr) {
+                               Vertices* cache = nullptr) {
     flat_shader<Target, Depth> shader(target, depth);
     flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader};
     return draw_indexed<0>(m, cfg, position_vertex{&m, &st}, tri, shader, cache);
 }
 
-template <unsigned Features, class Target, class Depth, int MaxLights, class Spec>
+template <unsigned Features, class Target, class Depth, int MaxLights, class Spec,
+          class Vertices = clip_vertex<gouraud_varyings>>
 [[nodiscard]] status draw_gouraud(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                   const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
-                                  clip_vertex<gouraud_varyings>* cache = nullptr) {
+                                  Vertices* cache = nullptr) {
     gouraud_shader<Target, Depth> shader(target, depth);
     return draw_indexed<gouraud_varyings>(m, cfg, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec},
                                           accept_all{}, shader, cache);
 }
 
-template <unsigned Features, class Target, class Depth, int MaxLights>
+template <unsigned Features, class Target, class Depth, int MaxLights,
+          class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_phong(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                 const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
-                                Depth* depth, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                Depth* depth, Vertices* cache = nullptr) {
     phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
     return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
                                                    cache);
 }
 
 template <unsigned Features, partial_segment Partial = partial_segment::reciprocal, class Target, class Depth,
-          int MaxLights>
+          int MaxLights, class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_combined(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
-                                   Depth* depth, int k, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                   Depth* depth, int k, Vertices* cache = nullptr) {
     combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
     return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
                                                    cache);
 }
 
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
-template <unsigned Features, class Target, class Depth, int MaxLights>
+template <unsigned Features, class Target, class Depth, int MaxLights,
+          class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_adaptive(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
-                                   clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                   Vertices* cache = nullptr) {
     adaptive_state state{};
     adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, state, budget_q8, k_max);
     adaptive_triangle<Features> tri{&state};

@@ -1,0 +1,168 @@
+// Geometry once per vertex (frame_vertex.hpp) and banded frames (band_frame.hpp): the same spans, in
+// the same order, as today's loop, for every band height; the per-vertex outcode and the split
+// multiply against their generic forms.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "geo_seed.hpp"
+#include "geo_support.hpp"
+#include "q3d/geometry/pipeline.hpp"
+#include "test_scene.hpp"
+
+using namespace q3d;
+using namespace geo_test;
+
+namespace {
+
+// Paints every span into an image (later spans overwrite earlier ones, so the order matters) with a
+// value that depends on the span's start values and the triangle the hook saw last.
+struct painter {
+    int width;
+    std::vector<std::uint32_t>* image;
+    const std::uint32_t* triangle_id;
+    void operator()(const span<1>& s) const {
+        for (int x = s.x0; x < s.x1; ++x)
+            (*image)[static_cast<std::size_t>(s.y * width + x)] =
+                *triangle_id * 2654435761u ^ s.z ^ static_cast<std::uint32_t>(s.v[0]) * 40503u ^
+                static_cast<std::uint32_t>(x - s.x0) * static_cast<std::uint32_t>(s.dv[0]);
+    }
+};
+
+// A random soup of triangles around and behind the camera: some cut by the near plane, some past the
+// guard band, some back-facing, many overlapping.
+struct soup {
+    std::vector<clip_vertex<1>> verts;
+    std::vector<std::uint16_t> idx;
+    mesh m{};
+    explicit soup(std::uint32_t seed, int triangles) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> xy(-3, 3), z(-12, 1.5);
+        for (int i = 0; i < triangles * 3 / 2; ++i)
+            verts.push_back(view_point(xy(rng), xy(rng), z(rng), static_cast<std::int32_t>(rng() % 60000) - 30000));
+        for (int t = 0; t < triangles; ++t)
+            for (int k = 0; k < 3; ++k) idx.push_back(static_cast<std::uint16_t>(rng() % verts.size()));
+        m.indices = idx.data();
+        m.vertex_count = static_cast<std::uint32_t>(verts.size());
+        m.triangle_count = static_cast<std::uint32_t>(triangles);
+    }
+};
+
+enum class path { per_corner, frame_vertices, bands };
+
+// The soup drawn into an image; for bands, band by band with band_lines rows (clip = the band).
+std::vector<std::uint32_t> render(const soup& s, cull_mode cull, path p, int band_lines = 0, long* hooks = nullptr) {
+    std::vector<std::uint32_t> image(static_cast<std::size_t>(W * H), 0);
+    std::uint32_t current = 0;
+    const auto vertex = [&](std::uint32_t i) { return s.verts[i]; };
+    const auto hook = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const clip_vertex<1>* v) {
+        EXPECT_EQ(v[2].pos, s.verts[i2].pos);
+        current = i0 * 65536u + i1 * 256u + i2;
+        if (hooks != nullptr) ++*hooks;
+        return true;
+    };
+    painter paint{W, &image, &current};
+    draw_config cfg = make_config(W, H, cull);
+    std::vector<frame_vertex<1>> fv(s.verts.size());
+    if (p == path::per_corner) {
+        EXPECT_EQ(draw_indexed<1>(s.m, cfg, vertex, hook, paint), status::ok);
+    } else if (p == path::frame_vertices) {
+        EXPECT_EQ(draw_indexed<1>(s.m, cfg, vertex, hook, paint, fv.data()), status::ok);
+    } else {
+        const int bands = (H + band_lines - 1) / band_lines;
+        std::vector<std::uint16_t> bins(band_bin_entries(s.m.triangle_count, bands));
+        band_frame<1> bf{fv.data(), bins.data(), band_lines, bands};
+        for (int frame = 0; frame < 2; ++frame)  // the second frame re-runs the vertex pass by itself
+            for (int y0 = 0; y0 < H; y0 += band_lines) {
+                cfg.raster.clip = rect{0, y0, W, y0 + band_lines < H ? y0 + band_lines : H};
+                EXPECT_EQ(draw_indexed<1>(s.m, cfg, vertex, hook, paint, &bf), status::ok);
+            }
+    }
+    return image;
+}
+
+TEST(GeometryBandFrame, FrameVerticesDrawWhatTheCornerLoopDraws) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.FrameVertices");
+    for (std::uint32_t round = 0; round < 20; ++round) {
+        const soup s(seed + round, 60);
+        for (const cull_mode cull : {cull_mode::none, cull_mode::back, cull_mode::front}) {
+            long hooks_corner = 0, hooks_frame = 0;
+            const auto a = render(s, cull, path::per_corner, 0, &hooks_corner);
+            const auto b = render(s, cull, path::frame_vertices, 0, &hooks_frame);
+            ASSERT_EQ(a, b) << "seed " << seed + round << " cull " << int(cull);
+            EXPECT_LE(hooks_frame, hooks_corner);  // culled triangles skip the hook now
+        }
+    }
+}
+
+TEST(GeometryBandFrame, BandsAreBitIdenticalToTheFullFrameForEveryHeight) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.Bands");
+    for (std::uint32_t round = 0; round < 8; ++round) {
+        const soup s(seed + round, 80);
+        for (const cull_mode cull : {cull_mode::none, cull_mode::back}) {
+            const auto full = render(s, cull, path::per_corner);
+            for (const int lines : {1, 2, 3, 5, 8, 16, 17, 47, 48, 100})
+                ASSERT_EQ(render(s, cull, path::bands, lines), full)
+                    << "seed " << seed + round << " band_lines " << lines << " cull " << int(cull);
+        }
+    }
+}
+
+TEST(GeometryBandFrame, BadListsAreRejectedAndNoListsFallBack) {
+    const soup s(7, 10);
+    std::vector<frame_vertex<1>> fv(s.verts.size());
+    std::vector<std::uint16_t> bins(band_bin_entries(s.m.triangle_count, 6));
+    span_sink sink(W, H);
+    const auto vertex = [&](std::uint32_t i) { return s.verts[i]; };
+    band_frame<1> zero_lines{fv.data(), bins.data(), 0, 6};
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &zero_lines), status::bad_argument);
+    band_frame<1> no_bins{fv.data(), nullptr, 8, 6};
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &no_bins), status::ok);
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, static_cast<band_frame<1>*>(nullptr)),
+              status::ok);
+}
+
+TEST(GeometryBandFrame, ViewOutcodeEqualsThePlaneOutcode) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.ViewOutcode");
+    std::mt19937_64 rng(seed);
+    const viewport vp{3, -5, 240, 160};
+    guard_band g{};
+    ASSERT_EQ(make_guard_band(4, vp, g), status::ok);
+    const clip_planes planes = view_volume_planes(vp, g);
+    const auto any = [&]() {
+        const int shift = static_cast<int>(rng() % 32);
+        return q16_16::from_raw(static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2ull << shift)) -
+                                                          (std::int64_t(1) << shift)));
+    };
+    for (int i = 0; i < 200000; ++i) {
+        const vec4_16 v{any(), any(), any(), any()};
+        ASSERT_EQ(view_outcode(vp, g, v), outcode(planes, v)) << "seed " << seed;
+    }
+    const vec4_16 extreme{q16_16::from_raw(INT32_MIN), q16_16::from_raw(INT32_MAX), q16_16::from_raw(INT32_MIN),
+                          q16_16::from_raw(INT32_MAX)};
+    EXPECT_EQ(view_outcode(vp, g, extreme), outcode(planes, extreme));
+}
+
+TEST(GeometryBandFrame, SplitDotProductIsExact) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.SplitDot");
+    std::mt19937_64 rng(seed);
+    const std::int32_t edges[] = {INT32_MIN, INT32_MIN + 1, -65537, -65536, -65535, -1, 0, 1, 65535, 65536, INT32_MAX};
+    const std::int16_t small[] = {INT16_MIN, -16384, -1, 0, 1, 16384, INT16_MAX};
+    for (const std::int32_t a : edges)
+        for (const std::int16_t b : small) {
+            const std::int32_t row[3] = {a, a, a};
+            const std::int16_t p[3] = {b, b, b};
+            ASSERT_EQ(geo::dot_32x16_split(row, p), 3 * (std::int64_t(a) * b)) << a << " * " << b;
+        }
+    for (int i = 0; i < 1000000; ++i) {
+        const std::int32_t row[3] = {static_cast<std::int32_t>(rng()), static_cast<std::int32_t>(rng()),
+                                     static_cast<std::int32_t>(rng())};
+        const std::int16_t p[3] = {static_cast<std::int16_t>(rng()), static_cast<std::int16_t>(rng()),
+                                   static_cast<std::int16_t>(rng())};
+        ASSERT_EQ(geo::dot_32x16_split(row, p), geo::dot_32x16(row, p)) << "seed " << seed;
+    }
+}
+
+} // namespace
