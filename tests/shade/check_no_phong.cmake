@@ -1,9 +1,10 @@
-# Fails when the program PROG (linked with q3d) contains Phong code: run as a CTest.
+# Fails when the program PROG (linked with q3d) contains Phong code: run as a CTest. (rsqrt32 is not
+# on the list: the vertex stage normalises every vertex normal with it, shade/vertex.hpp.)
 execute_process(COMMAND ${NM} -C ${PROG} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "nm failed on ${PROG}")
 endif()
-string(REGEX MATCHALL "[^\n]*(phong_shader|combined_shader|adaptive_shader|light_varyings|unit_of|normalize_n|rsqrt32|pow_table|pow_unit|specular_lookup)[^\n]*" hits "${syms}")
+string(REGEX MATCHALL "[^\n]*(phong_shader|combined_shader|adaptive_shader|light_varyings|unit_of|normalize_n|pow_table|pow_unit|specular_lookup)[^\n]*" hits "${syms}")
 if(hits)
   list(JOIN hits "\n" text)
   message(FATAL_ERROR "the gouraud-only program links Phong code:\n${text}")

@@ -8,8 +8,9 @@
 //       v >> 8, i.e. 2^-(F+8) units, the units of lighting::point[].p.
 //   gouraud: v[0..2] the r, g, b intensity of the lit vertex, 8.7 (<= 32640, rounded to nearest).
 //   flat: none; the colour is set per triangle.
-// The view-space normal is normal_matrix * n, normalised (64-bit, math's normalize): pass the linear
-// part of model_view for rotations and uniform scales, the inverse transpose for anything else.
+// The view-space normal is normal_matrix * n, normalised once per vertex by unit_normal (rsqrt32, <= 1
+// LSB): pass the linear part of model_view for rotations and uniform scales, the inverse transpose for
+// anything else.
 // Mesh without normals: the smooth and gouraud stages use normal_default (+z) for every vertex.
 // Cost: per vertex, 64-bit (setup class), never per pixel.
 #pragma once
@@ -17,7 +18,9 @@
 
 #include "q3d/geometry/transform.hpp"
 #include "q3d/geometry/vertex.hpp"
+#include "q3d/geometry/wide.hpp"
 #include "q3d/math/normalize.hpp"
+#include "q3d/math/rsqrt.hpp"
 #include "q3d/mesh.hpp"
 #include "q3d/shade/evaluate.hpp"
 
@@ -40,18 +43,49 @@ struct shade_transform {
     return {xf, linear_part(xf.model_view), position_frac_bits};
 }
 
-// The view-space unit normal of vertex i (normal_default when the mesh has none).
-[[nodiscard]] constexpr vec3_n view_normal(const mesh& m, const shade_transform& st, std::uint32_t i) {
+// The unit vector of (x, y, z) (any common scale, |c| < 2^62) in q2_14, by rsqrt32 (math/rsqrt.hpp):
+// the vector is scaled by a power of two so its largest |component| lies in [2^29, 2^30) (truncating:
+// relative 2^-29), the top 32 bits of its squared length go to rsqrt32 (relative error < 2^-15.19,
+// the dropped low bits 2^-28), and each component c * m is rounded to nearest once. Error per
+// component against the exact unit vector: bound 0.94 LSB (0.44 from rsqrt32 plus the final 0.5),
+// measured 0.746 LSB (tests/geometry/test_vertex_normal.cpp, 10^6 seeded random vectors); never more
+// than 1 LSB from the correctly rounded value. Three 30x16-bit products, one CLZ, no 64-bit division
+// (normalize()'s bit-by-bit isqrt64 and three 64-bit divisions, 0.5 LSB, cost ~10x as much).
+// The zero vector gives normal_default.
+[[nodiscard]] inline vec3_n unit_normal(std::int64_t x, std::int64_t y, std::int64_t z) {
+    const std::int64_t in[3] = {x, y, z};
+    int bits = 0;
+    for (const std::int64_t c : in) bits = geo::bit_length(c) > bits ? geo::bit_length(c) : bits;
+    if (bits == 0) return normal_default;
+    std::int32_t c[3]{};
+    for (int i = 0; i < 3; ++i)
+        c[i] = static_cast<std::int32_t>(bits > 30 ? in[i] >> (bits - 30) : in[i] * (std::int64_t(1) << (30 - bits)));
+    std::uint64_t len2 = 0;  // < 3 * 2^60
+    for (const std::int32_t v : c) len2 += static_cast<std::uint64_t>(std::int64_t(v) * v);
+    // 1/sqrt(len2) = 1/sqrt(hi * 2^30) = m * 2^-(shift + 15); c * 2^14 / |c| = c * m * 2^-(shift + 1).
+    const scaled_u16 r = rsqrt32(static_cast<std::uint32_t>(len2 >> 30));  // hi in [2^28, 3 * 2^30)
+    const int sh = r.shift + 1;  // 16..32
+    q2_14 out[3]{};
+    for (int i = 0; i < 3; ++i) {
+        const std::int64_t p = std::int64_t(c[i]) * std::int64_t(r.m);  // |p| < 2^46
+        const std::int64_t v = (p + (std::int64_t(1) << (sh - 1))) >> sh;
+        out[i] = q2_14::from_raw(static_cast<std::int16_t>(v < -16384 ? -16384 : (v > 16384 ? 16384 : v)));
+    }
+    return {out[0], out[1], out[2]};
+}
+
+// The view-space unit normal of vertex i (normal_default when the mesh has none): the exact 64-bit
+// product normal_matrix * n (wide.hpp's dot_32x16), then unit_normal.
+[[nodiscard]] inline vec3_n view_normal(const mesh& m, const shade_transform& st, std::uint32_t i) {
     if (m.normals == nullptr) return normal_default;
     const std::int16_t* n = m.normals + 3 * static_cast<std::size_t>(i);
-    std::int32_t r[3]{};
+    std::int64_t r[3]{};
     for (int row = 0; row < 3; ++row) {
-        const std::int64_t s = std::int64_t(st.normal_matrix.m[row][0].raw()) * n[0] +
-                               std::int64_t(st.normal_matrix.m[row][1].raw()) * n[1] +
-                               std::int64_t(st.normal_matrix.m[row][2].raw()) * n[2];
-        r[row] = static_cast<std::int32_t>(s >> 16);  // direction only: any common scale will do
+        const std::int32_t mr[3] = {st.normal_matrix.m[row][0].raw(), st.normal_matrix.m[row][1].raw(),
+                                    st.normal_matrix.m[row][2].raw()};
+        r[row] = geo::dot_32x16(mr, n);  // direction only: any common scale will do
     }
-    return normalize(vec3_16{q16_16::from_raw(r[0]), q16_16::from_raw(r[1]), q16_16::from_raw(r[2])});
+    return unit_normal(r[0], r[1], r[2]);
 }
 
 // The view-space position of vertex i in kernel units 2^-(F+8), and the saturated varying (q(16-F).F).
