@@ -104,7 +104,9 @@ struct screen_position {
     // |W +- X| < 2^33, width * S < 2^22: products < 2^55.
     const std::int64_t sx = std::int64_t(vp.x) * S + round_half_up_div((w + p.x.raw()) * (vp.width * S), 2 * w);
     const std::int64_t sy = std::int64_t(vp.y) * S + round_half_up_div((w - p.y.raw()) * (vp.height * S), 2 * w);
-    std::int64_t z = round_half_up_div(std::int64_t(p.z.raw()) * 65535, w);
+    const bool between = p.z.raw() >= 0 && p.z.raw() <= p.w.raw();  // the near and far planes
+    std::int64_t z = !geo::has_hardware_divide && between ? geo::depth_ratio_split(p.z.raw(), p.w.raw())
+                                                          : round_half_up_div(std::int64_t(p.z.raw()) * 65535, w);
     z = z < 0 ? 0 : (z > 65535 ? 65535 : z);
     const std::int64_t lim = max_vertex_raw(sub_bits);
     out.x = static_cast<std::int32_t>(sx < -lim ? -lim : (sx > lim ? lim : sx));

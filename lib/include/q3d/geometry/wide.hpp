@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/bits.hpp"
 #include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
 
@@ -14,10 +15,13 @@ namespace q3d::geo {
 // Whether the target has a 32x32 -> 64-bit multiply instruction. ARMv6-M (Cortex-M0/M0+) has none and
 // calls __aeabi_lmul for every 64-bit product; there the products below are split into 16-bit halves
 // (32-bit MULS only). Both forms are exact, so this picks speed, never a result.
+// ARMv6-M has no divide instruction either: a 64-bit division is a long libgcc loop there.
 #if defined(__ARM_ARCH_6M__)
 inline constexpr bool has_long_multiply = false;
+inline constexpr bool has_hardware_divide = false;
 #else
 inline constexpr bool has_long_multiply = true;
+inline constexpr bool has_hardware_divide = true;
 #endif
 
 // a0*b0 + a1*b1 + a2*b2 exactly (|result| < 2^49) from 32-bit products only: each a = hi * 2^16 + lo
@@ -42,12 +46,32 @@ inline constexpr bool has_long_multiply = true;
     }
 }
 
+// round_half_up_div(z * 65535, w) for 0 <= z <= w, w > 0 (a vertex between the near and far planes)
+// from 32-bit operations only: z * 2^16 = q * w + r by 16 steps of restoring division (r < w < 2^31,
+// so 2r fits uint32), then z * 65535 + w/2 = q * w + (r + w/2 - z), whose last term lies in (-w, 1.5w):
+// one correction of -1, 0 or +1. Exact (tests/geometry/test_wide.cpp against the 64-bit division).
+[[nodiscard]] constexpr std::int32_t depth_ratio_split(std::int32_t z, std::int32_t w) {
+    if (z >= w) return 65535;
+    const std::uint32_t d = static_cast<std::uint32_t>(w);
+    std::uint32_t r = static_cast<std::uint32_t>(z), q = 0;
+    for (int i = 0; i < 16; ++i) {
+        r <<= 1;
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    const std::int64_t t = std::int64_t(r) + w / 2 - z;
+    return static_cast<std::int32_t>(q) + (t >= w ? 1 : (t < 0 ? -1 : 0));
+}
+
 // Number of significant bits of |v| (0 for 0). |v| < 2^63.
+// Two count-leading-zeros on the 32-bit halves (math/bits.hpp), not a loop over the bits.
 [[nodiscard]] constexpr int bit_length(std::int64_t v) {
-    std::uint64_t u = static_cast<std::uint64_t>(v < 0 ? -v : v);
-    int n = 0;
-    while (u != 0) { u >>= 1; ++n; }
-    return n;
+    const std::uint64_t u = static_cast<std::uint64_t>(v < 0 ? -v : v);
+    const std::uint32_t hi = static_cast<std::uint32_t>(u >> 32), lo = static_cast<std::uint32_t>(u);
+    return hi != 0 ? 64 - clz32(hi) : 32 - clz32(lo);
 }
 
 // Clamp a 64-bit value into int32.
