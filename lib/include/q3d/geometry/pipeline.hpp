@@ -165,8 +165,8 @@ template <int NV, class TriangleFn, class SpanFn>
 [[nodiscard]] status draw_frame_triangle(const std::uint16_t* idx, const frame_vertex<NV>* fv, const draw_setup& ds,
                                          TriangleFn& triangle, SpanFn& span) {
     const frame_vertex<NV>&a = fv[idx[0]], &b = fv[idx[1]], &c = fv[idx[2]];
-    const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};
     if (((a.code | b.code | c.code) & code_planes) != 0) {
+        const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};
         const unsigned code[3] = {a.code & 0x3Fu, b.code & 0x3Fu, c.code & 0x3Fu};  // code_planes
         return draw_clip_triangle(idx, tri, code, ds, triangle, span);
     }
@@ -174,6 +174,7 @@ template <int NV, class TriangleFn, class SpanFn>
     const screen_vertex<NV> sa = screen_of(a), sb = screen_of(b), sc = screen_of(c);
     bool front = false;
     if (!faces_drawn(sa, sb, sc, ds.rc.cull, front)) return status::ok;
+    const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};  // the hook's view (copied after the cull)
     if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]), tri)) return status::ok;
     raster_config fan = ds.rc;
     fan.cull = front ? cull_mode::back : cull_mode::front;
