@@ -9,8 +9,10 @@
 // Every draw first runs check_draw (draw_checks.hpp): its clip is cfg.raster.clip (rect{}: the whole
 // target) intersected with the target's and the depth buffer's bounds, so no draw writes outside them.
 // depth: nullptr with Depth = no_depth, else a depth_buffer covering the target's rows.
-// cache: optional, mesh.vertex_count entries of clip_vertex<NV> (pipeline.hpp), NV as the mode needs:
-//   flat 0, gouraud 3, smooth modes smooth_varyings<Features> (3 or 6).
+// cache: optional, NV as the mode needs (flat 0, gouraud 3, smooth modes smooth_varyings<Features>, 3 or 6):
+//   clip_vertex<NV>[mesh.vertex_count] (a vertex cache), frame_vertex<NV>[mesh.vertex_count] (geometry
+//   once per vertex: outcodes and projections too) or a band_frame<NV> (banded frames, band_frame.hpp);
+//   see pipeline.hpp. Omit it (or pass a typed null pointer) for no cache.
 // spec: the specular_table, or no_specular{} for flat and gouraud without feature_specular.
 // Each function exists separately, so firmware that calls draw_gouraud alone links no Phong code:
 //   shade::draw_gouraud<0>(mesh, st, cfg, lighting, shade::no_specular{}, fb, (no_depth*)nullptr)
@@ -29,10 +31,10 @@
 
 namespace q3d::shade {
 
-template <unsigned Features, class Target, class Depth, int MaxLights, class Spec>
+template <unsigned Features, class Target, class Depth, int MaxLights, class Spec, class Vertices = clip_vertex<0>>
 [[nodiscard]] status draw_flat(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
-                               clip_vertex<0>* cache = nullptr) {
+                               Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     flat_shader<Target, Depth> shader(target, depth);
@@ -40,10 +42,11 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
     return draw_indexed<0>(m, c, position_vertex{&m, &st}, tri, shader, cache);
 }
 
-template <unsigned Features, class Target, class Depth, int MaxLights, class Spec>
+template <unsigned Features, class Target, class Depth, int MaxLights, class Spec,
+          class Vertices = clip_vertex<gouraud_varyings>>
 [[nodiscard]] status draw_gouraud(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                   const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
-                                  clip_vertex<gouraud_varyings>* cache = nullptr) {
+                                  Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     gouraud_shader<Target, Depth> shader(target, depth);
@@ -51,10 +54,11 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
                                           accept_all{}, shader, cache);
 }
 
-template <unsigned Features, class Target, class Depth, int MaxLights>
+template <unsigned Features, class Target, class Depth, int MaxLights,
+          class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_phong(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                 const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
-                                Depth* depth, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                Depth* depth, Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
@@ -63,10 +67,10 @@ template <unsigned Features, class Target, class Depth, int MaxLights>
 }
 
 template <unsigned Features, partial_segment Partial = partial_segment::reciprocal, class Target, class Depth,
-          int MaxLights>
+          int MaxLights, class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_combined(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
-                                   Depth* depth, int k, clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                   Depth* depth, int k, Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
@@ -75,11 +79,12 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 }
 
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
-template <unsigned Features, class Target, class Depth, int MaxLights>
+template <unsigned Features, class Target, class Depth, int MaxLights,
+          class Vertices = clip_vertex<smooth_varyings<Features>>>
 [[nodiscard]] status draw_adaptive(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
-                                   clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
+                                   Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     adaptive_state state{};
