@@ -58,61 +58,87 @@ struct scene {
     }
 };
 
-// Random triangles x spans of min_len .. min_len + len_range - 1 pixels x 3 budgets: the adaptive
-// kernel (whatever path it takes: exact, one segment, 2^k segments) within budget + 1 LSB of phong.
+// A random triangle (vertex normals spread around a base normal towards the viewer, positions
+// around z = -3 in varying units) and a span from a point on edge 0-2 to one on edge 1-2, as the
+// rasterizer would give, of min_len .. min_len + len_range - 1 pixels.
+struct random_span {
+    clip_vertex<6> v[3]{};
+    span<6> s{};
+    int len = 0;
+};
+
+template <class Rng>
+random_span make_random_span(Rng& rng, double spread, double tilt, double size, int min_len, int len_range) {
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    random_span r;
+    const double base[3] = {g(rng) * tilt, g(rng) * tilt, 1.0};
+    for (int j = 0; j < 3; ++j) {
+        const double d[3] = {base[0] + g(rng) * spread, base[1] + g(rng) * spread, base[2] + g(rng) * spread};
+        const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; ++c) r.v[j].v[c] = static_cast<std::int32_t>(std::lround(d[c] / l * 16384));
+        const double p[3] = {g(rng) * size, g(rng) * size, -3.0 + g(rng) * size};
+        for (int c = 0; c < 3; ++c) r.v[j].v[3 + c] = static_cast<std::int32_t>(std::lround(p[c] * 4096));
+    }
+    const double ta = u(rng), tb = u(rng);
+    r.len = min_len + static_cast<int>(u(rng) * len_range);
+    r.s.x1 = r.len;
+    for (int c = 0; c < 6; ++c) {
+        const double a = r.v[0].v[c] + (r.v[2].v[c] - r.v[0].v[c]) * ta;
+        const double b = r.v[1].v[c] + (r.v[2].v[c] - r.v[1].v[c]) * tb;
+        r.s.v[c] = static_cast<std::int32_t>(std::lround(a * 65536));
+        r.s.dv[c] = static_cast<std::int32_t>(std::lround((b - a) * 65536 / (r.len - 1)));
+    }
+    return r;
+}
+
+// The span drawn by adaptive (hook + shader) and by phong: the worst channel error minus what the
+// budget allows (budget + 1 LSB: both sides round to 8 bits), and the path adaptive took.
+struct span_check {
+    int excess = 0;
+    int k = 0;
+    std::uint32_t length = 1;
+};
+
+template <unsigned Features>
+span_check check_span(const random_span& r, const lighting<4>& lt, const specular_table& spec, std::uint32_t budget) {
+    row_target ta(r.len), tp(r.len);
+    adaptive_state st{};
+    adaptive_triangle<Features> hook{&st};
+    EXPECT_TRUE(hook(0, 1, 2, static_cast<const clip_vertex<6>*>(r.v)));
+    adaptive_shader<row_target, no_depth, Features, 4> ad(ta, nullptr, lt, spec, st, budget, 8);
+    ad(r.s);
+    phong_shader<row_target, no_depth, Features, 4> ph(tp, nullptr, lt, spec);
+    ph(r.s);
+    int err = 0;
+    for (int x = 0; x < r.len; ++x) {
+        const rgb888 a = ta.px[std::size_t(x)], b = tp.px[std::size_t(x)];
+        err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+    }
+    return {err - (static_cast<int>(budget / 256) + 1), ad.k(), ad.segment_length()};
+}
+
+// Random triangles x spans x 3 budgets: the adaptive kernel (whatever path it takes: exact, one
+// segment, 2^k segments) within budget + 1 LSB of phong.
 struct sweep_result {
     int worst_excess = -99, long_segments = 0, single_segments = 0;
 };
 
 sweep_result sweep_against_phong(const char* name, int min_len, int len_range) {
     std::mt19937 rng(shade_test::seed(name));
-    std::normal_distribution<double> g(0.0, 1.0);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     sweep_result r;
     for (int n : {8, 32, 128}) {
         scene sc(n);
         for (int trial = 0; trial < 400; ++trial) {
-            // A random triangle: a base normal towards the viewer, vertex normals spread by up to ~0.6 rad.
-            const double spread = 0.6 * u(rng);
-            double base[3] = {g(rng) * 0.5, g(rng) * 0.5, 1.0};
-            clip_vertex<6> v[3]{};
-            for (int j = 0; j < 3; ++j) {
-                double d[3] = {base[0] + g(rng) * spread, base[1] + g(rng) * spread, base[2] + g(rng) * spread};
-                const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                for (int c = 0; c < 3; ++c) v[j].v[c] = static_cast<std::int32_t>(std::lround(d[c] / l * 16384));
-                const double p[3] = {g(rng) * 0.3, g(rng) * 0.3, -3.0 + g(rng) * 0.3};
-                for (int c = 0; c < 3; ++c) v[j].v[3 + c] = static_cast<std::int32_t>(std::lround(p[c] * 4096));
-            }
-            // A span from a point on edge 0-2 to one on edge 1-2, as the rasterizer would give.
-            const double ta = u(rng), tb = u(rng);
-            const int len = min_len + static_cast<int>(u(rng) * len_range);
-            span<6> s{};
-            s.x1 = len;
-            for (int c = 0; c < 6; ++c) {
-                const double a = v[0].v[c] + (v[2].v[c] - v[0].v[c]) * ta, b = v[1].v[c] + (v[2].v[c] - v[1].v[c]) * tb;
-                s.v[c] = static_cast<std::int32_t>(std::lround(a * 65536));
-                s.dv[c] = static_cast<std::int32_t>(std::lround((b - a) * 65536 / (len - 1)));
-            }
+            const random_span rs = make_random_span(rng, 0.6 * u(rng), 0.5, 0.3, min_len, len_range);
             for (std::uint32_t budget : {128u, 256u, 1024u}) {
-                row_target ta_(len), tp(len);
-                adaptive_state st{};
-                adaptive_triangle<F> hook{&st};
-                EXPECT_TRUE(hook(0, 1, 2, static_cast<const clip_vertex<6>*>(v)));
-                adaptive_shader<row_target, no_depth, F, 4> ad(ta_, nullptr, sc.lt, sc.spec, st, budget, 8);
-                ad(s);
-                phong_shader<row_target, no_depth, F, 4> ph(tp, nullptr, sc.lt, sc.spec);
-                ph(s);
-                int err = 0;
-                for (int x = 0; x < len; ++x) {
-                    const rgb888 a = ta_.px[std::size_t(x)], b = tp.px[std::size_t(x)];
-                    err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-                }
-                const int allowed = static_cast<int>(budget / 256) + 1;
-                r.worst_excess = std::max(r.worst_excess, err - allowed);
-                r.long_segments += ad.k() >= 3;
-                r.single_segments += len > 2 && ad.segment_length() >= std::uint32_t(len - 1);
-                EXPECT_LE(err, allowed) << "n " << n << " trial " << trial << " budget " << budget << " k " << ad.k()
-                                        << " length " << ad.segment_length() << " span " << len;
+                const span_check c = check_span<F>(rs, sc.lt, sc.spec, budget);
+                r.worst_excess = std::max(r.worst_excess, c.excess);
+                r.long_segments += c.k >= 3;
+                r.single_segments += rs.len > 2 && c.length >= std::uint32_t(rs.len - 1);
+                EXPECT_LE(c.excess, 0) << "n " << n << " trial " << trial << " budget " << budget << " k " << c.k
+                                       << " length " << c.length << " span " << rs.len;
             }
         }
     }
@@ -190,4 +216,85 @@ TEST(ShadeAdaptive, ExactPathIsPhongBitForBit) {
             ASSERT_TRUE(a.r == b.r && a.g == b.g && a.b == b.b) << "trial " << trial << " x " << x;
         }
     }
+}
+
+// The bound holds wherever the formula goes: shininess 1..1024, lights from any side (the terminator
+// and the specular gate inside the triangle), point lights near and far, a local viewer, saturated
+// channels (bright lights and materials: the min(255, .) kink), several lights, coarse t^n tables.
+// Each trial draws a random scene and a random triangle; adaptive within budget + 1 LSB of phong.
+namespace {
+
+struct random_scene {
+    light_set<4> ls;
+    material mat;
+    lighting<4> lt;
+    std::vector<std::uint16_t> storage;
+    specular_table spec;
+};
+
+template <class Rng>
+void make_random_scene(Rng& rng, int n, bool local, random_scene& sc) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> g(0.0, 1.0);
+    auto colour = [&] {
+        const bool bright = u(rng) < 0.5;
+        auto c = [&] { return static_cast<std::uint8_t>(bright ? 160 + u(rng) * 95.9 : u(rng) * 255.9); };
+        return rgb8{c(), c(), c()};
+    };
+    const int lights = 1 + static_cast<int>(u(rng) * 3);
+    for (int i = 0; i < lights; ++i) {
+        light l;
+        l.color = colour();
+        if (u(rng) < 0.5) {
+            l.vector = v16(g(rng), g(rng), g(rng) + 0.3);
+        } else {
+            l.kind = light_kind::point;
+            const double d = 0.4 + u(rng) * 5.0;
+            double dir[3] = {g(rng), g(rng), g(rng) + 0.5};
+            const double len = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) + 1e-9;
+            l.vector = v16(dir[0] / len * d, dir[1] / len * d, -3.0 + dir[2] / len * d);
+        }
+        (void)sc.ls.add(l);
+    }
+    sc.ls.viewer = local ? viewer_kind::local : viewer_kind::infinite;
+    sc.mat.ambient = {static_cast<std::uint8_t>(u(rng) * 120), static_cast<std::uint8_t>(u(rng) * 120),
+                      static_cast<std::uint8_t>(u(rng) * 120)};
+    sc.mat.diffuse = colour();
+    sc.mat.specular = colour();
+    sc.mat.shininess = n;
+    EXPECT_EQ(prepare(sc.ls, sc.mat, 12, sc.lt), status::ok);
+    const int bits = u(rng) < 0.3 ? 10 : recommended_specular_bits(n);
+    sc.storage.assign(specular_table::entries_for(bits), 0);
+    EXPECT_EQ(prepare_specular(sc.spec, sc.storage.data(), sc.storage.size(), bits, n), status::ok);
+}
+
+} // namespace
+
+TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
+    std::mt19937 rng(shade_test::seed("BoundHoldsForAnyShininessLightAndSaturation"));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int worst = -99, trials = 0, interpolated = 0;
+    for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 256, 512, 1024}) {
+        for (int scene_i = 0; scene_i < 40; ++scene_i) {
+            const bool local = scene_i % 4 == 3;
+            random_scene sc;
+            make_random_scene(rng, n, local, sc);
+            for (int t = 0; t < 8; ++t) {
+                const random_span rs = make_random_span(rng, 0.5 * u(rng) * u(rng), 0.6, 0.02 + 0.3 * u(rng),
+                                                        t % 2 == 0 ? 3 : 8, t % 2 == 0 ? 22 : 200);
+                for (std::uint32_t budget : {128u, 256u, 1024u, 4096u}) {
+                    const span_check r = local ? check_span<all_features>(rs, sc.lt, sc.spec, budget)
+                                               : check_span<feature_specular | feature_point_lights>(rs, sc.lt, sc.spec,
+                                                                                                     budget);
+                    worst = std::max(worst, r.excess);
+                    ++trials;
+                    interpolated += r.length >= 2;
+                    EXPECT_LE(r.excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget;
+                }
+            }
+        }
+    }
+    std::printf("random scenes: %d spans (%d interpolated), worst (error - allowed) = %d LSB\n", trials,
+                interpolated, worst);
+    EXPECT_GT(interpolated, trials / 10);  // the bound is not so loose that the test only sees exact spans
 }

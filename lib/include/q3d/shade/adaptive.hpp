@@ -142,9 +142,10 @@ struct normal_cone {
     bool valid = false;                 // false: the normal may pass through zero (no bound)
 };
 
+// sqrt(1 - c^2) in q14, rounded up (the cone bounds use it as an upper bound of a sine).
 [[nodiscard]] inline std::int64_t sin_of_cos14(std::int64_t c) {
     const std::int64_t s2 = std::int64_t(16384) * 16384 - c * c;
-    return s2 <= 0 ? 0 : std::int64_t(approx_sqrt64(std::uint64_t(s2)));
+    return s2 <= 0 ? 0 : std::int64_t(approx_sqrt64(std::uint64_t(s2))) + 1;  // rounded up: an upper bound
 }
 
 [[nodiscard]] inline normal_cone make_cone(const std::int32_t n0[3], const std::int32_t n1[3], const std::int32_t n2[3]) {
@@ -159,6 +160,7 @@ struct normal_cone {
     std::int64_t lo = along(n0);
     lo = along(n1) < lo ? along(n1) : lo;
     lo = along(n2) < lo ? along(n2) : lo;
+    lo -= 4;  // |n_i| may exceed 1 by 2 q14 units; the divisions and |m| round
     if (lo <= 0) return c;
     c.cos_r = lo > 16384 ? 16384 : lo;
     c.sin_r = sin_of_cos14(c.cos_r);
@@ -177,41 +179,116 @@ struct dot_range {
     if (!c.valid || delta_q14 >= 8192) return r;  // no cone, or u turns by half a radian or more
     const std::int64_t cd = 16384 - (delta_q14 * delta_q14) / 32768, sd = delta_q14;  // cos, sin of delta (bounds)
     const std::int64_t cr = (c.cos_r * cd - c.sin_r * sd) / 16384;                    // cos(r + delta)
-    const std::int64_t sr = (c.sin_r * cd + c.cos_r * sd) / 16384;
+    const std::int64_t sr = c.sin_r + (c.cos_r * sd) / 16384 + 1;  // >= sin(r + delta): hi up, lo down
     if (cr <= 0) return r;  // the widened cone reaches past 90 degrees: no useful bound
     const std::int64_t cc = (std::int64_t(u.x.raw()) * c.m[0] + std::int64_t(u.y.raw()) * c.m[1] +
                              std::int64_t(u.z.raw()) * c.m[2]) / std::int64_t(c.mlen);
     const std::int64_t sc = sin_of_cos14(cc > 16384 ? 16384 : (cc < -16384 ? -16384 : cc));
-    r.hi = cc >= cr ? 16384 : (cc * cr + sc * sr) / 16384;  // u inside the cone: the maximum is 1
-    const std::int64_t far = (cc * cr - sc * sr) / 16384;    // cos(theta + r'), valid while theta + r' <= pi
+    // +-2: the truncating divisions above (the bounds must hold, not be nearest).
+    r.hi = cc >= cr ? 16384 : (cc * cr + sc * sr) / 16384 + 2;  // u inside the cone: the maximum is 1
+    const std::int64_t far = (cc * cr - sc * sr) / 16384 - 2;    // cos(theta + r'), valid while theta + r' <= pi
     r.lo = cc <= -cr ? -16384 : far;
+    r.hi = r.hi > 16384 ? 16384 : r.hi;
+    r.lo = r.lo < -16384 ? -16384 : r.lo;
     return r;
 }
 
-// The interpolation-error weights of one light over one triangle (8.8 LSB; see choose_k): w2 for the
-// curvature, w1 for the terminator's kink. nl: the range of N.L, nh: of N.H over the triangle.
-// jump: the largest step of the specular gate at N.L = 0 inside the triangle (a segment across it
-// errs by up to that much, so a jump above the budget forces k = 0).
+// The interpolation-error weights of a triangle, per channel c (8.8 LSB), so that a segment of L
+// pixels with turn rate w errs, against the exact per-pixel evaluation, by at most
+//   err_c(L) = L^2/8 * w^2 * w2[c]  +  L/4 * w * w1[c]  +  fixed[c]
+// (the proof is in docs/shading.md, "The adaptive bound"):
+//   w2     the curvature of the smooth part: 13/8 kd (|u''| <= 1.155 w^2, rounded up to 1.62) per
+//          light lit somewhere, plus ks * (n(n-1) t^(n-2) + 2n t^(n-1)) at the largest reachable
+//          t = N.H (that sum grows with t), capped at 4n;
+//   w1     kinks, i.e. slope changes (a kink of slope change s errs by <= L/4 * s): kd at a terminator
+//          (max(0, N.L) where N.L changes sign), ks at N.H = 0 for n = 1 (max(0, t)^1), and the
+//          saturation min(255, I) wherever the triangle's upper bound of I reaches 255: there I's
+//          whole slope, kd + ks n t^(n-1) per light, is the slope change;
+//   fixed  what does not shrink with L: the specular gate's jump ks t^n at a terminator, and twice
+//          the evaluation's own noise (the per-pixel value is the formula plus an error e with
+//          |e| <= noise, so interpolating between two such values and comparing with a third errs
+//          by 2 * noise more): kd * dNL + ks * (n t^(n-1) * dNH + table error) per light, dNL / dNH
+//          the error of N.L / N.H from normalize_n and unit_of (q14 units).
+// add_light_weights() adds one light, finish_weights() the saturation and the maxima over channels.
+// Everything rounds up. 64-bit: per-triangle setup only.
 struct light_weights {
-    std::uint64_t w2 = 0, w1 = 0, jump = 0;  // 8.8 LSB
+    std::uint64_t w2[3]{}, w1[3]{}, fixed[3]{};
+    std::uint64_t slope[3]{};  // the largest |dI/dx| / w, for the saturation kink
+    std::uint64_t hi[3]{};     // an upper bound of the lights' sum (without ambient), 8.8
 };
 
-inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, std::uint32_t kd, std::uint32_t ks,
-                                 int n, bool specular) {
-    if (nl.hi <= 0) return;  // unlit everywhere: the light adds nothing (its highlight is gated too)
-    w.w2 += (std::uint64_t(kd) * 13 + 7) / 8;
-    const bool kink = nl.lo < 0;
-    if (kink) w.w1 += kd;
-    if (!specular || ks == 0 || nh.hi <= 0) return;
-    const std::uint64_t t15 = std::uint64_t(nh.hi) * 2;  // q14 -> 1.15
+// Finished: the largest of each term over the channels (err_c(L) <= the same formula with these).
+struct error_weights {
+    std::uint64_t w2 = 0, w1 = 0, fixed = 0;  // 8.8 LSB
+};
+
+// How exact the evaluation is, per light (q14 units of N.L and N.H), and the t^n table's error (1.15).
+struct eval_noise {
+    std::int64_t nl = 3, nh = 3;
+    std::uint64_t table15 = 2;
+};
+
+// The error of pow_table::lookup: entries +-0.5, interpolation n(n-1)/8 * 4^-bits, rounding 0.5; 1.15.
+[[nodiscard]] constexpr std::uint64_t table_error15(int n, int bits) {
     const std::uint64_t nn = std::uint64_t(n);
-    // n(n-1) t^(n-2) + 2n t^(n-1), in 1.15, capped at 4n.
-    const std::uint64_t p2 = n >= 2 ? pow_unit_int(std::uint32_t(t15), std::uint32_t(n - 2)) : 0;
-    const std::uint64_t p1 = pow_unit_int(std::uint32_t(t15), std::uint32_t(n - 1));
-    std::uint64_t c15 = nn * (nn - 1) * p2 + 2 * nn * p1;
-    c15 = c15 < 4 * nn * 32768 ? c15 : 4 * nn * 32768;
-    w.w2 += (std::uint64_t(ks) * c15) >> 15;
-    if (kink) w.jump += (std::uint64_t(ks) * pow_unit_int(std::uint32_t(t15), std::uint32_t(n))) >> 15;
+    return ((nn * (nn - 1) << 15) >> (2 * bits + 3)) + 2;
+}
+
+namespace detail {
+// An upper bound of t^n (1.15): pow_unit_int plus 1/64 of itself plus 4 is at least the exact
+// value for every t in 0..32768 and n in 0..1024 (checked exhaustively against double; its error is
+// up to 44.6 of 1.15, docs/fixed-point.md, but proportional to the value).
+[[nodiscard]] constexpr std::uint64_t pow_up15(std::uint64_t t15, std::uint32_t n) {
+    std::uint64_t p = pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), n);
+    p += p / 64 + 4;
+    return p > 32768 ? 32768 : p;
+}
+} // namespace detail
+
+inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, const std::uint32_t kd[3],
+                              const std::uint32_t ks[3], int n, bool specular, const eval_noise& e) {
+    if (nl.hi <= -e.nl) return;  // unlit everywhere, even with the evaluation's error (gate closed too)
+    const bool terminator = nl.lo < e.nl;
+    const std::uint64_t nlhi = nl.hi > 0 ? std::uint64_t(nl.hi) : 0;
+    const bool spec = specular && nh.hi > -e.nh;
+    const std::uint64_t nn = std::uint64_t(n);
+    std::uint64_t c15 = 0, p1 = 0, p0 = 0;  // curvature weight, t^(n-1), t^n at the largest t (1.15)
+    if (spec) {
+        const std::uint64_t t15 = nh.hi > 0 ? std::uint64_t(nh.hi + e.nh) * 2 : 0;
+        const std::uint64_t p2 = n >= 2 ? detail::pow_up15(t15, std::uint32_t(n - 2)) : 0;
+        p1 = detail::pow_up15(t15, std::uint32_t(n - 1));
+        p0 = detail::pow_up15(t15, std::uint32_t(n));
+        c15 = nn * (nn - 1) * p2 + 2 * nn * p1;
+        c15 = c15 < 4 * nn * 32768 ? c15 : 4 * nn * 32768;
+    }
+    for (int c = 0; c < 3; ++c) {
+        const std::uint64_t d = kd[c], s = spec ? ks[c] : 0;
+        w.w2[c] += (d * 13 + 7) / 8 + ((s * c15 + 32767) >> 15);
+        if (terminator) w.w1[c] += d;
+        if (spec && n == 1 && nh.lo < e.nh) w.w1[c] += s;  // max(0, t)^1: a kink at N.H = 0
+        w.slope[c] += d + ((s * nn * p1 + 32767) >> 15);
+        w.hi[c] += ((d * (nlhi + std::uint64_t(e.nl))) >> 14) + 1 + ((s * p0 + 32767) >> 15);
+        std::uint64_t noise = ((d * std::uint64_t(e.nl) + 16383) >> 14) +
+                              ((s * (nn * p1 * std::uint64_t(e.nh) + (e.table15 << 14)) + (1ull << 29) - 1) >> 29);
+        if (terminator) w.fixed[c] += (s * p0 + 32767) >> 15;  // the gate's jump
+        w.fixed[c] += 2 * noise;
+    }
+}
+
+// ambient: the lighting's ambient terms (8.16). Adds the saturation kink where I can reach 255, a
+// 1/16 LSB allowance for the kernels' own roundings (intensity steps, 8.16 truncations), and takes
+// the maxima over the channels.
+[[nodiscard]] inline error_weights finish_weights(const light_weights& w, const std::uint32_t ambient[3]) {
+    error_weights r{};
+    for (int c = 0; c < 3; ++c) {
+        const std::uint64_t top = (std::uint64_t(ambient[c]) >> 8) + 1 + w.hi[c] + w.fixed[c];
+        const std::uint64_t w1 = w.w1[c] + (top >= 255u * 256u ? w.slope[c] : 0);
+        r.w2 = w.w2[c] > r.w2 ? w.w2[c] : r.w2;
+        r.w1 = w1 > r.w1 ? w1 : r.w1;
+        r.fixed = w.fixed[c] > r.fixed ? w.fixed[c] : r.fixed;
+    }
+    r.fixed += 16;
+    return r;
 }
 
 } // namespace q3d::shade

@@ -35,7 +35,8 @@ struct adaptive_state {
     std::int32_t p[3][3]{};      // vertex positions, position-varying units (when needed)
     std::uint64_t dist_min = 0;  // position-varying units, to the nearest point light or local eye
     bool points = false;         // whether dist_min applies
-    light_weights w{};           // this triangle's error weights (adaptive.hpp)
+    std::uint64_t gain_q8 = 256; // how much faster than L and V the half vectors turn (q8)
+    error_weights w{};           // this triangle's error weights (adaptive.hpp)
     bool dirty = true;
 };
 
@@ -81,9 +82,29 @@ struct adaptive_triangle {
     }
 };
 
+namespace detail {
+// How far H = normalize(L + V) turns when L and V turn by `turn` (q14 rad) in all: |dH| <= |dL + dV| /
+// |L + V|, with |L + V| >= |L0 + V0| - turn. Also the gain of H's turn rate over the turn rate of L
+// and V (q8): 2 / |L + V|min, doubled for H'' (docs/shading.md). 16384 / UINT32_MAX: no bound.
+struct half_turn {
+    std::int64_t turn = 0;
+    std::uint64_t gain_q8 = 256;
+};
+[[nodiscard]] inline half_turn half_vector_turn(const vec3_n& l, const vec3_n& v, std::int64_t turn) {
+    const std::uint64_t s0 = length3(std::int64_t(l.x.raw()) + v.x.raw(), std::int64_t(l.y.raw()) + v.y.raw(),
+                                     std::int64_t(l.z.raw()) + v.z.raw());
+    const std::int64_t smin = std::int64_t(s0) - turn - 8;
+    if (smin <= 1024) return {16384, 1u << 20};
+    return {(turn * 16384 + smin - 1) / smin + 4, (std::uint64_t(4) * 16384 * 256 + std::uint64_t(smin) - 1) / std::uint64_t(smin)};
+}
+} // namespace detail
+
 // The per-triangle bounds of adaptive.hpp for the triangle recorded in `state`. 64-bit setup.
+// Evaluation noise (q14 units of N.L / N.H): u = unit_of(N) is within 3 of the exact unit vector
+// (shift rounding 0.87 plus normalize_n's 1 LSB per component, as a vector); a per-point L, V or H
+// from unit_of likewise, H's error amplified by 2^14 / |L + V|.
 template <unsigned Features, int MaxLights>
-inline void triangle_weights(const lighting<MaxLights>& lt, adaptive_state& st) {
+inline void triangle_weights(const lighting<MaxLights>& lt, const specular_table& spec, adaptive_state& st) {
     constexpr bool specular = (Features & feature_specular) != 0;
     constexpr bool local_viewer = (Features & feature_local_viewer) != 0;
     const normal_cone cone = make_cone(st.n[0], st.n[1], st.n[2]);
@@ -92,28 +113,39 @@ inline void triangle_weights(const lighting<MaxLights>& lt, adaptive_state& st) 
     std::uint64_t radius = 0;
     vec3_n view = normal_default;
     std::int64_t view_turn = 0;
-    std::uint64_t dist_min = UINT64_MAX;
+    std::uint64_t dist_min = UINT64_MAX, gain = 256;
+    eval_noise e{};
+    if constexpr (specular) e.table15 = table_error15(lt.shininess, spec.bits());
+    (void)spec;
     if constexpr (needs_position(Features)) {
         for (int c = 0; c < 3; ++c) cen[c] = (std::int64_t(st.p[0][c]) + st.p[1][c] + st.p[2][c]) / 3;
         for (int j = 0; j < 3; ++j) {
             const std::uint64_t d = length3(st.p[j][0] - cen[0], st.p[j][1] - cen[1], st.p[j][2] - cen[2]);
             radius = d > radius ? d : radius;
         }
+        radius += 2;  // the centroid's truncation
         if constexpr (local_viewer) {
             const std::uint64_t d = length3(cen[0], cen[1], cen[2]);
             dist_min = d > radius ? d - radius : 0;
             view = detail::unit64(-cen[0], -cen[1], -cen[2]);
-            view_turn = detail::turn_q14(radius, d);
+            view_turn = detail::turn_q14(radius, d) + 4;
         }
     }
     for (int i = 0; i < lt.dir_count; ++i) {
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;
-        if constexpr (local_viewer)
+        std::int64_t hturn = 0;
+        eval_noise el = e;
+        if constexpr (local_viewer) {
             h = detail::unit64(std::int64_t(t.l.x.raw()) + view.x.raw(), std::int64_t(t.l.y.raw()) + view.y.raw(),
                                std::int64_t(t.l.z.raw()) + view.z.raw());
-        add_light_weights(w, dot_over_cone(cone, t.l, 0), dot_over_cone(cone, h, view_turn), detail::channel_max(t.kd),
-                          detail::channel_max(t.ks), lt.shininess, specular);
+            const detail::half_turn ht = detail::half_vector_turn(t.l, view, view_turn);
+            hturn = ht.turn + 4;
+            if (specular) gain = ht.gain_q8 > gain ? ht.gain_q8 : gain;
+            el.nh = 3 + 3 + (ht.turn >= 16384 ? 16384 : (3 * std::int64_t(ht.gain_q8)) / 256 + 1);
+        }
+        add_light_weights(w, dot_over_cone(cone, t.l, 0), dot_over_cone(cone, h, hturn), t.kd, t.ks, lt.shininess,
+                          specular, el);
     }
     if constexpr ((Features & feature_point_lights) != 0) {
         for (int i = 0; i < lt.point_count; ++i) {
@@ -124,16 +156,22 @@ inline void triangle_weights(const lighting<MaxLights>& lt, adaptive_state& st) 
             const std::uint64_t lo = dist > radius ? dist - radius : 0;
             dist_min = lo < dist_min ? lo : dist_min;
             const vec3_n l = detail::unit64(d[0], d[1], d[2]);
-            const std::int64_t lturn = detail::turn_q14(radius, dist);
+            const std::int64_t lturn = detail::turn_q14(radius, dist) + 4;
             const vec3_n h = detail::unit64(std::int64_t(l.x.raw()) + view.x.raw(), std::int64_t(l.y.raw()) + view.y.raw(),
                                             std::int64_t(l.z.raw()) + view.z.raw());
-            add_light_weights(w, dot_over_cone(cone, l, lturn), dot_over_cone(cone, h, lturn + view_turn),
-                              detail::channel_max(t.kd), detail::channel_max(t.ks), lt.shininess, specular);
+            const detail::half_turn ht = detail::half_vector_turn(l, view, lturn + view_turn);
+            if (specular) gain = ht.gain_q8 > gain ? ht.gain_q8 : gain;
+            eval_noise el = e;
+            el.nl = 3 + 3;
+            el.nh = 3 + 3 + (ht.turn >= 16384 ? 16384 : (6 * std::int64_t(ht.gain_q8)) / 256 + 1);
+            add_light_weights(w, dot_over_cone(cone, l, lturn), dot_over_cone(cone, h, ht.turn + 4), t.kd, t.ks,
+                              lt.shininess, specular, el);
         }
     }
     st.points = dist_min != UINT64_MAX;
     st.dist_min = st.points ? dist_min : 0;
-    st.w = w;
+    st.gain_q8 = gain;
+    st.w = finish_weights(w, lt.ambient);
 }
 
 template <class Target, class Depth, unsigned Features, int MaxLights = default_max_lights>
@@ -143,7 +181,7 @@ public:
     // budget_q8: LSB << 8; k_max: the longest segments allowed (0..max_segment_k).
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
                     adaptive_state& st, std::uint32_t budget_q8, int k_max = 6)
-        : kernel_(t, d, lt, spec, 0), lt_(&lt), state_(&st), budget_(budget_q8),
+        : kernel_(t, d, lt, spec, 0), lt_(&lt), spec_(&spec), state_(&st), budget_(budget_q8),
           k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
         // The specular curvature weight of add_light_weights at t = i / 64 (1.15; it grows with t, so
         // entry floor(64 t) bounds it from below at t). Per draw: 65 pairs of pow_unit_int.
@@ -170,7 +208,7 @@ public:
             set_length(1);
             state_->dirty = false;
         }
-        if (state_->dirty) triangle_weights<Features>(*lt_, *state_);
+        if (state_->dirty) triangle_weights<Features>(*lt_, *spec_, *state_);
         bool same = !state_->dirty;
         for (int i = 0; i < NV && same; ++i) same = s.dv[i] == last_dv_[i];
         if (!same) {
@@ -205,7 +243,7 @@ private:
     template <int NV>
     bool cannot_pay(const span<NV>& s) const {
         constexpr bool spec_lo = (Features & feature_specular) != 0 && (Features & feature_local_viewer) == 0;
-        std::uint64_t w2lo = 0, w1lo = 0;  // 8.8 LSB
+        std::uint64_t w2lo[3] = {0, 0, 0}, w1lo[3] = {0, 0, 0};  // 8.8 LSB, per channel
         for (int i = 0; i < lt_->dir_count; ++i) {
             const light_term& t = lt_->dir[i];
             std::int32_t lo = INT32_MAX, hi = INT32_MIN, h = INT32_MIN;  // vertex N.L range, max N.H (2.28)
@@ -220,11 +258,13 @@ private:
                 }
             }
             if (hi <= 0) continue;  // unlit at every vertex: unlit everywhere
-            w2lo += (std::uint64_t(detail::channel_max(t.kd)) * 13 + 7) / 8;
-            if (lo < 0) w1lo += detail::channel_max(t.kd);  // the terminator crosses: a kink
+            for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.kd[c]) * 13) / 8;
+            if (lo < 0)  // the terminator crosses: a kink
+                for (int c = 0; c < 3; ++c) w1lo[c] += t.kd[c];
             if constexpr (spec_lo) {
                 const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
-                if (h > 0) w2lo += (std::uint64_t(detail::channel_max(t.ks)) * spec_curvature_lo_[bin]) >> 15;
+                if (h > 0)
+                    for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.ks[c]) * spec_curvature_lo_[bin]) >> 15;
             }
         }
         if constexpr ((Features & feature_point_lights) != 0) {
@@ -242,8 +282,9 @@ private:
                     dark = dark || d < 0;
                 }
                 if (!lit) continue;
-                w2lo += (std::uint64_t(detail::channel_max(t.kd)) * 13 + 7) / 8;
-                if (dark) w1lo += detail::channel_max(t.kd);
+                for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.kd[c]) * 13) / 8;
+                if (dark)
+                    for (int c = 0; c < 3; ++c) w1lo[c] += t.kd[c];
             }
         }
         // w >= |D| (2^-30 units per component, |N| <= 1): back to the 2^-16 rad units of segment_fits.
@@ -252,7 +293,8 @@ private:
                                  std::uint64_t(std::int64_t(s.dv[2]) * s.dv[2]);
         const std::uint64_t w = approx_sqrt64(d2) >> 14;
         if (w >= (1u << 16)) return true;
-        return !segment_fits(2, static_cast<std::uint32_t>(w), w2lo, w1lo, budget_);
+        auto most = [](const std::uint64_t* a) { return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]); };
+        return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget_);
     }
     template <int NV>
     std::uint32_t pick_length(const span<NV>& s) const {
@@ -261,16 +303,17 @@ private:
         if constexpr (needs_position(Features)) {
             if (state_->points) {
                 const std::int32_t dp[3] = {s.dv[3], s.dv[4], s.dv[5]};
-                w += point_turn_rate(dp, state_->dist_min);
+                w += (std::uint64_t(point_turn_rate(dp, state_->dist_min)) * state_->gain_q8 + 255) >> 8;
             }
         }
-        const light_weights& lw = state_->w;
-        if (lw.jump > budget_) return 1;
-        return choose_length(w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w), lw.w2, lw.w1, budget_,
-                             k_max_);
+        const error_weights& lw = state_->w;
+        if (lw.fixed >= budget_) return 1;  // the gate's jump and the noise alone use the budget up
+        return choose_length(w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w), lw.w2, lw.w1,
+                             budget_ - static_cast<std::uint32_t>(lw.fixed), k_max_);
     }
     kernel kernel_;
     const lighting<MaxLights>* lt_;
+    const specular_table* spec_;
     adaptive_state* state_;
     std::uint32_t budget_;
     int k_max_;
