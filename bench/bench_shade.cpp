@@ -3,7 +3,8 @@
 //   bench_shade --benchmark_filter=frame/teapot      whole frames (clear + draw), 240x240 RGB888 + depth
 //   bench_shade --benchmark_filter=span              one 240-pixel span per kernel (per-pixel cost)
 // Frames use the standard scene of host_sim/render/scene_setup.hpp (one directional + one point light,
-// shininess 32, viewer at infinity) through the same draw_mode() that render() and tradeoff use.
+// shininess 32, viewer at infinity; dirframe/: the directional light only) through the same
+// draw_mode() that render() and tradeoff use.
 // For figures that do not depend on the machine's load, count instructions with callgrind:
 //   valgrind --tool=callgrind bench_shade --benchmark_filter='frame/teapot/gouraud' --benchmark_min_time=0.01s
 // or, per draw exactly (Q3D_BENCH_ITERATIONS=N fixes the frame benchmarks' iteration count; divide
@@ -14,6 +15,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "q3d/depth.hpp"
@@ -43,14 +45,15 @@ std::vector<bench_mode> modes() {
     return {{"flat", mk(shading_mode::flat, 0, 0)},        {"gouraud", mk(shading_mode::gouraud, 0, 0)},
             {"phong", mk(shading_mode::phong, 0, 0)},      {"combined1", mk(shading_mode::combined, 1, 0)},
             {"combined3", mk(shading_mode::combined, 3, 0)}, {"combined6", mk(shading_mode::combined, 6, 0)},
-            {"adaptive1", mk(shading_mode::adaptive, 0, 256)}, {"adaptive8", mk(shading_mode::adaptive, 0, 2048)}};
+            {"adaptive1", mk(shading_mode::adaptive, 0, 256)}, {"adaptive4", mk(shading_mode::adaptive, 0, 1024)},
+            {"adaptive8", mk(shading_mode::adaptive, 0, 2048)}};
 }
 
-void frame(benchmark::State& state, const std::string& scene, mode_params mp) {
+void frame(benchmark::State& state, const std::string& scene, mode_params mp, const scene_params& sp) {
     host_mesh mesh;
     std::string err;
     scene_setup s;
-    if (!make_scene_mesh(scene, 1, mesh, err) || !make_scene_setup(mesh, scene_params{}, s, err)) {
+    if (!make_scene_mesh(scene, 1, mesh, err) || !make_scene_setup(mesh, sp, s, err)) {
         state.SkipWithError(err.c_str());
         return;
     }
@@ -141,15 +144,20 @@ BENCHMARK_TEMPLATE(span_combined, shade::partial_segment::extrapolate)->DenseRan
 const bool registered = [] {
     const char* fixed = std::getenv("Q3D_BENCH_ITERATIONS");
     const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
-    for (const char* scene : {"sphere", "torus", "teapot", "bunny"})
-        for (const bench_mode& m : modes()) {
-            auto* b = benchmark::RegisterBenchmark((std::string("frame/") + scene + "/" + m.name).c_str(),
-                                                   [scene = std::string(scene), mp = m.params](benchmark::State& st) {
-                                                       frame(st, scene, mp);
-                                                   });
-            if (iterations > 0) b->Iterations(iterations);
-            b->Unit(benchmark::kMillisecond);
-        }
+    // frame/: the standard scene (directional + point light); dirframe/: one directional light only
+    // (the issue 10 targets' scene, where adaptive's level (a) applies).
+    scene_params dir_only;
+    dir_only.point_light = false;
+    for (const auto& [family, sp] : {std::pair{"frame/", scene_params{}}, std::pair{"dirframe/", dir_only}})
+        for (const char* scene : {"sphere", "torus", "teapot", "bunny"})
+            for (const bench_mode& m : modes()) {
+                auto* b = benchmark::RegisterBenchmark((std::string(family) + scene + "/" + m.name).c_str(),
+                                                       [scene = std::string(scene), mp = m.params, sp = sp](benchmark::State& st) {
+                                                           frame(st, scene, mp, sp);
+                                                       });
+                if (iterations > 0) b->Iterations(iterations);
+                b->Unit(benchmark::kMillisecond);
+            }
     return true;
 }();
 

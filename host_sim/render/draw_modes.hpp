@@ -55,7 +55,7 @@ status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params
             return shade::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.k, vc.get<NV>());
         case shading_mode::adaptive:
             return shade::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.budget_q8,
-                                           mp.adaptive_k_max, vc.get<NV>());
+                                           mp.adaptive_k_max, vc.get<shade::adaptive_varyings<F>>());
         }
         return status::bad_argument;
     });

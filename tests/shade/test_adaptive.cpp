@@ -58,6 +58,16 @@ struct scene {
     }
 };
 
+// The hooks the pipeline and the rasterizer call before a triangle's spans, with its vertices.
+template <class Shader>
+void begin(Shader& ad, const clip_vertex<6>* v) {
+    EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, v));
+    screen_vertex<6> sv[3]{};
+    for (int j = 0; j < 3; ++j)
+        for (int c = 0; c < 6; ++c) sv[j].v[c] = v[j].v[c];
+    ad.begin_triangle(sv[0], sv[1], sv[2]);
+}
+
 // A random triangle (vertex normals spread around a base normal towards the viewer, positions
 // around z = -3 in varying units) and a span from a point on edge 0-2 to one on edge 1-2, as the
 // rasterizer would give, of min_len .. min_len + len_range - 1 pixels.
@@ -103,10 +113,8 @@ struct span_check {
 template <unsigned Features>
 span_check check_span(const random_span& r, const lighting<4>& lt, const specular_table& spec, std::uint32_t budget) {
     row_target ta(r.len), tp(r.len);
-    adaptive_state st{};
-    adaptive_triangle<Features> hook{&st};
-    EXPECT_TRUE(hook(0, 1, 2, static_cast<const clip_vertex<6>*>(r.v)));
-    adaptive_shader<row_target, no_depth, Features, 4> ad(ta, nullptr, lt, spec, st, budget, 8);
+    adaptive_shader<row_target, no_depth, Features, 4> ad(ta, nullptr, lt, spec, budget, 8);
+    begin(ad, r.v);
     ad(r.s);
     phong_shader<row_target, no_depth, Features, 4> ph(tp, nullptr, lt, spec);
     ph(r.s);
@@ -204,10 +212,8 @@ TEST(ShadeAdaptive, ExactPathIsPhongBitForBit) {
             s.dv[c] = (v[1].v[c] - v[0].v[c]) * 65536 / 64;
         }
         row_target ta(len), tp(len);
-        adaptive_state st{};
-        adaptive_triangle<F> hook{&st};
-        ASSERT_TRUE(hook(0, 1, 2, static_cast<const clip_vertex<6>*>(v)));
-        adaptive_shader<row_target, no_depth, F, 4> ad(ta, nullptr, sc.lt, sc.spec, st, budget, 8);
+        adaptive_shader<row_target, no_depth, F, 4> ad(ta, nullptr, sc.lt, sc.spec, budget, 8);
+        begin(ad, v);
         ad(s);
         phong_shader<row_target, no_depth, F, 4> ph(tp, nullptr, sc.lt, sc.spec);
         ph(s);
@@ -233,7 +239,7 @@ struct random_scene {
 };
 
 template <class Rng>
-void make_random_scene(Rng& rng, int n, bool local, random_scene& sc) {
+void make_random_scene(Rng& rng, int n, bool local, random_scene& sc, bool points = true) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::normal_distribution<double> g(0.0, 1.0);
     auto colour = [&] {
@@ -245,7 +251,7 @@ void make_random_scene(Rng& rng, int n, bool local, random_scene& sc) {
     for (int i = 0; i < lights; ++i) {
         light l;
         l.color = colour();
-        if (u(rng) < 0.5) {
+        if (!points || u(rng) < 0.5) {
             l.vector = v16(g(rng), g(rng), g(rng) + 0.3);
         } else {
             l.kind = light_kind::point;
@@ -297,4 +303,84 @@ TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
     std::printf("random scenes: %d spans (%d interpolated), worst (error - allowed) = %d LSB\n", trials,
                 interpolated, worst);
     EXPECT_GT(interpolated, trials / 10);  // the bound is not so loose that the test only sees exact spans
+}
+
+// Level (a), the whole triangle interpolated from the exact vertex lighting: random triangles
+// rasterized into a 64x64 frame (directional lights from anywhere, a viewer at infinity, shininess
+// 1..1024, saturating colours): every pixel within budget + 1 LSB of phong.
+namespace {
+
+constexpr unsigned Fd = feature_specular;
+
+struct frame64 {
+    std::vector<rgb888> px = std::vector<rgb888>(64 * 64, rgb888{0, 0, 0});
+    framebuffer<rgb888> fb{px.data(), 64, 64};
+};
+
+template <class Rng>
+void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v[3]) {
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double spread = 0.4 * u(rng) * u(rng);
+    const double base[3] = {g(rng) * 0.6, g(rng) * 0.6, 1.0};
+    for (int j = 0; j < 3; ++j) {
+        const double d[3] = {base[0] + g(rng) * spread, base[1] + g(rng) * spread, base[2] + g(rng) * spread};
+        const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; ++c) v[j].v[c] = static_cast<std::int32_t>(std::lround(d[c] / l * 16384));
+        v[j].x = static_cast<std::int32_t>(u(rng) * 64 * 16);
+        v[j].y = static_cast<std::int32_t>(u(rng) * 64 * 16);
+        v[j].z = 100;
+        // The vertex lighting as adaptive_vertex computes it (8.7, rounded).
+        const vec3_n n = shade_test::n14(v[j].v[0], v[j].v[1], v[j].v[2]);
+        const std::int32_t p[3] = {0, 0, 0};
+        const rgb_intensity I = light_at<Fd>(sc.lt, sc.spec, n, p);
+        v[j].v[3] = static_cast<std::int32_t>((I.r + 256u) >> 9);
+        v[j].v[4] = static_cast<std::int32_t>((I.g + 256u) >> 9);
+        v[j].v[5] = static_cast<std::int32_t>((I.b + 256u) >> 9);
+    }
+}
+
+} // namespace
+
+TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
+    std::mt19937 rng(shade_test::seed("WholeTriangleKeepsTheBudget"));
+    int worst = -99, triangles = 0, whole = 0;
+    raster_config rc;
+    rc.clip = {0, 0, 64, 64};
+    rc.cull = cull_mode::none;
+    for (int n : {1, 2, 4, 8, 32, 128, 512, 1024}) {
+        for (int scene_i = 0; scene_i < 30; ++scene_i) {
+            random_scene sc;
+            make_random_scene(rng, n, false, sc, false);
+            for (int t = 0; t < 10; ++t) {
+                screen_vertex<6> v[3]{};
+                random_screen_triangle(rng, sc, v);
+                for (std::uint32_t budget : {128u, 256u, 1024u, 4096u}) {
+                    frame64 fa, fp;
+                    adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
+                    clip_vertex<6> cv[3]{};
+                    for (int j = 0; j < 3; ++j)
+                        for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
+                    EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
+                    ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
+                    phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+                    ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
+                    int err = 0;
+                    for (std::size_t i = 0; i < fa.px.size(); ++i) {
+                        const rgb888 a = fa.px[i], b = fp.px[i];
+                        err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+                    }
+                    const int excess = err - (static_cast<int>(budget / 256) + 1);
+                    worst = std::max(worst, excess);
+                    ++triangles;
+                    whole += ad.whole_triangle();
+                    EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
+                                         << " whole " << ad.whole_triangle();
+                }
+            }
+        }
+    }
+    std::printf("whole triangles: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", whole,
+                triangles, worst);
+    EXPECT_GT(whole, triangles / 10);
 }

@@ -19,6 +19,8 @@
 // attribute; no per-pixel work at all (that is the span shader's).
 #pragma once
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "q3d/raster/config.hpp"
 #include "q3d/raster/edge_dda.hpp"
@@ -109,6 +111,15 @@ void emit_rows(edge_dda& left, edge_dda& right, std::int32_t y0, std::int32_t y1
 
 } // namespace detail
 
+// A span shader may have `void begin_triangle(const screen_vertex<NV>& a, b, c)`: called once per
+// triangle that produces spans (after culling and rejection), before its first span.
+template <class S, class V, class = void>
+struct has_begin_triangle : std::false_type {};
+template <class S, class V>
+struct has_begin_triangle<S, V, std::void_t<decltype(std::declval<S&>().begin_triangle(
+                                    std::declval<const V&>(), std::declval<const V&>(), std::declval<const V&>()))>>
+    : std::true_type {};
+
 template <int NV, class SpanFn>
 [[nodiscard]] status rasterize_triangle(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
                                         const screen_vertex<NV>& c, const raster_config& cfg, SpanFn&& fn) {
@@ -145,6 +156,7 @@ template <int NV, class SpanFn>
     if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
     const std::int64_t y_mid = first_at_or_after(v1->y);
 
+    if constexpr (has_begin_triangle<std::remove_reference_t<SpanFn>, screen_vertex<NV>>::value) fn.begin_triangle(a, b, c);
     constexpr bool depth = span_uses_depth_v<SpanFn>;
     const detail::triangle_planes<NV, depth> planes =
         detail::make_triangle_planes<NV, depth>(a, b, c, n, ((max_x - min_x) >> n) + 1, ((max_y - min_y) >> n) + 1);

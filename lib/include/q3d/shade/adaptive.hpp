@@ -197,9 +197,8 @@ struct dot_range {
 // pixels with turn rate w errs, against the exact per-pixel evaluation, by at most
 //   err_c(L) = L^2/8 * w^2 * w2[c]  +  L/4 * w * w1[c]  +  fixed[c]
 // (the proof is in docs/shading.md, "The adaptive bound"):
-//   w2     the curvature of the smooth part: 13/8 kd (|u''| <= 1.155 w^2, rounded up to 1.62) per
-//          light lit somewhere, plus ks * (n(n-1) t^(n-2) + 2n t^(n-1)) at the largest reachable
-//          t = N.H (that sum grows with t), capped at 4n;
+//   w2     the curvature of the smooth part: 37/32 kd (|u''| <= 1.155 w^2; 13/8 when L turns too)
+//          per light lit somewhere, plus ks * spec_curvature15 at the largest reachable t = N.H;
 //   w1     kinks, i.e. slope changes (a kink of slope change s errs by <= L/4 * s): kd at a terminator
 //          (max(0, N.L) where N.L changes sign), ks at N.H = 0 for n = 1 (max(0, t)^1), and the
 //          saturation min(255, I) wherever the triangle's upper bound of I reaches 255: there I's
@@ -245,8 +244,33 @@ namespace detail {
 }
 } // namespace detail
 
+// The curvature weight of t^n over t <= t15 (1.15 in, 1.15 out, nondecreasing in t15; see
+// light_weights): with L and H constant over the triangle (directional lights, viewer at infinity)
+//   (t^n)'' <= w^2 (n(n-1) t^(n-2) (1 - t^2) + 1.155 n t^(n-1))
+// (t' = u'.H <= w sqrt(1 - t^2), |u''| <= 1.155 w^2), whose first term rises up to t^2 = (n-2)/n and
+// never exceeds 2(n-1) after; with L or H turning, n(n-1) t^(n-2) + 2n t^(n-1), capped at 4n. `up`:
+// t^m rounded up (pow_up15), else pow_unit_int as it is (a lower bound's table).
+[[nodiscard]] constexpr std::uint64_t spec_curvature15(std::uint64_t t15, int n, bool fixed_vectors, bool up) {
+    const std::uint64_t nn = std::uint64_t(n);
+    auto pw = [&](std::uint32_t m) {
+        return up ? detail::pow_up15(t15, m) : std::uint64_t(pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), m));
+    };
+    const std::uint64_t p2 = n >= 2 ? pw(std::uint32_t(n - 2)) : 0;
+    const std::uint64_t p1 = pw(std::uint32_t(n - 1));
+    if (!fixed_vectors) {
+        const std::uint64_t c = nn * (nn - 1) * p2 + 2 * nn * p1;
+        return c < 4 * nn * 32768 ? c : 4 * nn * 32768;
+    }
+    const std::uint64_t t = t15 > 32768 ? 32768 : t15;
+    const bool rising = t * t * nn <= (nn - 2 + (n < 2 ? 2 : 0)) * (std::uint64_t(1) << 30);  // t^2 <= (n-2)/n
+    const std::uint64_t first = rising ? (nn * (nn - 1) * p2 * ((std::uint64_t(1) << 30) - t * t) + ((std::uint64_t(1) << 30) - 1)) >> 30
+                                       : 2 * (nn - 1) * 32768;
+    return first + (37 * nn * p1 + 31) / 32;
+}
+
 inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, const std::uint32_t kd[3],
-                              const std::uint32_t ks[3], int n, bool specular, const eval_noise& e) {
+                              const std::uint32_t ks[3], int n, bool specular, const eval_noise& e,
+                              bool fixed_vectors) {
     if (nl.hi <= -e.nl) return;  // unlit everywhere, even with the evaluation's error (gate closed too)
     const bool terminator = nl.lo < e.nl;
     const std::uint64_t nlhi = nl.hi > 0 ? std::uint64_t(nl.hi) : 0;
@@ -255,15 +279,15 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
     std::uint64_t c15 = 0, p1 = 0, p0 = 0;  // curvature weight, t^(n-1), t^n at the largest t (1.15)
     if (spec) {
         const std::uint64_t t15 = nh.hi > 0 ? std::uint64_t(nh.hi + e.nh) * 2 : 0;
-        const std::uint64_t p2 = n >= 2 ? detail::pow_up15(t15, std::uint32_t(n - 2)) : 0;
         p1 = detail::pow_up15(t15, std::uint32_t(n - 1));
         p0 = detail::pow_up15(t15, std::uint32_t(n));
-        c15 = nn * (nn - 1) * p2 + 2 * nn * p1;
-        c15 = c15 < 4 * nn * 32768 ? c15 : 4 * nn * 32768;
+        c15 = spec_curvature15(t15, n, fixed_vectors, true);
     }
+    // |(u.L)''| <= 1.155 w^2 (37/32) with L fixed; 13/8 when L turns too (|u''| + 2|u'||L'| + |L''|).
+    const std::uint64_t dnum = fixed_vectors ? 37 : 52, dden = 32;
     for (int c = 0; c < 3; ++c) {
         const std::uint64_t d = kd[c], s = spec ? ks[c] : 0;
-        w.w2[c] += (d * 13 + 7) / 8 + ((s * c15 + 32767) >> 15);
+        w.w2[c] += (d * dnum + dden - 1) / dden + ((s * c15 + 32767) >> 15);
         if (terminator) w.w1[c] += d;
         if (spec && n == 1 && nh.lo < e.nh) w.w1[c] += s;  // max(0, t)^1: a kink at N.H = 0
         w.slope[c] += d + ((s * nn * p1 + 32767) >> 15);
@@ -289,6 +313,69 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
     }
     r.fixed += 16;
     return r;
+}
+
+// Level (a) of the adaptive kernel: the whole triangle interpolated (as Gouraud does) from the
+// exact lighting at its vertices n0..n2 (q2_14), directional lights and a viewer at infinity. The
+// error against the exact per-pixel lighting, 8.8 LSB (UINT64_MAX: no bound), is
+//   W2 * w^2 / 6  +  W1 * w / sqrt(3)  +  fixed,    w = max_ij |n_i - n_j| / min |N|
+// (docs/shading.md, "Level (a)"): at a point of barycentrics l_i, the interpolant minus the value is
+// sum_i l_i R_i, R_i the Taylor remainder of I along the segment to vertex i, on which N moves by
+// n_i - N, so |R_i| <= W2/2 |n_i - N|^2 / |N|min^2 + W1 |n_i - N| / |N|min, and sum_i l_i |n_i - N|^2
+// <= (the triangle's circumradius)^2 <= max edge^2 / 3. |N|^2 >= min_ij n_i . n_j (|N|^2 is a convex
+// combination of them). The ranges of N.L and N.H are those of the vertices' n_i . L over |N|min
+// (n . L is linear over the triangle). Everything rounded up; 64-bit, ~6 dot products per light.
+template <int MaxLights>
+[[nodiscard]] inline std::uint64_t whole_triangle_error(const lighting<MaxLights>& lt, bool specular,
+                                                        const eval_noise& e, const std::int32_t* const n[3]) {
+    auto dot = [](const std::int32_t* a, const std::int32_t* b) {
+        return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
+    };
+    std::int64_t g[3][3];
+    std::int64_t nmin2 = INT64_MAX;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i; j < 3; ++j) {
+            g[i][j] = g[j][i] = dot(n[i], n[j]);
+            nmin2 = g[i][j] < nmin2 ? g[i][j] : nmin2;
+        }
+    if (nmin2 < (std::int64_t(1) << 26)) return UINT64_MAX;  // |N| may drop below 1/2: no bound
+    std::int64_t d2 = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+            const std::int64_t d = g[i][i] + g[j][j] - 2 * g[i][j];
+            d2 = d > d2 ? d : d2;
+        }
+    const std::int64_t nmin = std::int64_t(approx_sqrt64(std::uint64_t(nmin2))) - 1;  // q14, rounded down
+    const std::uint64_t w = approx_sqrt64((std::uint64_t(d2) << 32) / std::uint64_t(nmin2)) + 1;  // 2^-16
+    if (w >= (1u << 16)) return UINT64_MAX;
+    // u . X over the triangle from the vertex values x_i = n_i . X (2.28): within [min, max] / |N|, |N| in
+    // [nmin, 16386] (|n_i| <= 1 + 2^-13).
+    auto range = [&](const vec3_n& x) {
+        const std::int32_t xv[3] = {x.x.raw(), x.y.raw(), x.z.raw()};
+        std::int64_t lo = INT64_MAX, hi = INT64_MIN;
+        for (int i = 0; i < 3; ++i) {
+            const std::int64_t d = dot(n[i], xv);
+            lo = d < lo ? d : lo;
+            hi = d > hi ? d : hi;
+        }
+        dot_range r;
+        r.hi = hi >= 0 ? (hi + nmin - 1) / nmin + 1 : hi / 16386 + 1;
+        r.lo = lo >= 0 ? lo / 16386 - 1 : lo / nmin - 1;
+        r.hi = r.hi > 16384 ? 16384 : r.hi;
+        r.lo = r.lo < -16384 ? -16384 : r.lo;
+        return r;
+    };
+    light_weights lw{};
+    for (int i = 0; i < lt.dir_count; ++i) {
+        const light_term& t = lt.dir[i];
+        add_light_weights(lw, range(t.l), range(t.h), t.kd, t.ks, lt.shininess, specular, e, true);
+    }
+    const error_weights ew = finish_weights(lw, lt.ambient);
+    // W2 w^2 / 6 and W1 w * 37/64 (>= 1/sqrt 3), w in 2^-16: 8.8 LSB, rounded up.
+    const std::uint64_t quad = (detail::sat_mul(detail::sat_mul(w * w, ew.w2), 1) + (std::uint64_t(6) << 32) - 1) /
+                               (std::uint64_t(6) << 32);
+    const std::uint64_t lin = (detail::sat_mul(w * 37, ew.w1) + (std::uint64_t(64) << 16) - 1) / (std::uint64_t(64) << 16);
+    return quad + lin + ew.fixed;
 }
 
 } // namespace q3d::shade

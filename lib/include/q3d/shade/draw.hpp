@@ -65,15 +65,15 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 }
 
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
+// cache: adaptive_varyings<Features> (6) varyings a vertex (normal + vertex lighting or position).
 template <unsigned Features, class Target, class Depth, int MaxLights>
 [[nodiscard]] status draw_adaptive(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
-                                   clip_vertex<smooth_varyings<Features>>* cache = nullptr) {
-    adaptive_state state{};
-    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, state, budget_q8, k_max);
-    adaptive_triangle<Features> tri{&state};
-    return draw_indexed<smooth_varyings<Features>>(m, cfg, smooth_vertex<Features>{&m, &st}, tri, shader, cache);
+                                   clip_vertex<adaptive_varyings<Features>>* cache = nullptr) {
+    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
+    return draw_indexed<adaptive_varyings<Features>>(m, cfg, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec},
+                                                     shader.triangle_hook(), shader, cache);
 }
 
 } // namespace q3d::shade
