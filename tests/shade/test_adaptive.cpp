@@ -384,3 +384,48 @@ TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
                 triangles, worst);
     EXPECT_GT(whole, triangles / 10);
 }
+
+// The slack of the level (a) bound: per random triangle (as above, 1 LSB budget scenes), the
+// predicted error (whole_triangle_error) against the observed maximum error of the whole-triangle
+// interpolation (forced: an unlimited budget) vs phong; a histogram of predicted / observed.
+TEST(ShadeAdaptive, WholeTriangleBoundSlack) {
+    std::mt19937 rng(shade_test::seed("WholeTriangleBoundSlack"));
+    raster_config rc;
+    rc.clip = {0, 0, 64, 64};
+    rc.cull = cull_mode::none;
+    int hist[6] = {0, 0, 0, 0, 0, 0};  // ratio < 1 (never), [1,2), [2,4), [4,8), [8,16), >= 16
+    for (int n : {1, 8, 32, 128}) {
+        for (int scene_i = 0; scene_i < 20; ++scene_i) {
+            random_scene sc;
+            make_random_scene(rng, n, false, sc, false);
+            for (int t = 0; t < 10; ++t) {
+                screen_vertex<6> v[3]{};
+                random_screen_triangle(rng, sc, v);
+                const std::int32_t* nv[3] = {v[0].v, v[1].v, v[2].v};
+                const std::uint64_t predicted = whole_triangle_error(sc.lt, true, eval_noise{3, 3, table_error15(n, sc.spec.bits())}, nv);
+                if (predicted == UINT64_MAX) continue;
+                frame64 fa, fp;
+                adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, 0xFFFFFFFFu, 8);
+                clip_vertex<6> cv[3]{};
+                for (int j = 0; j < 3; ++j)
+                    for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
+                EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
+                ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
+                phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+                ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
+                int err = 0;
+                for (std::size_t i = 0; i < fa.px.size(); ++i) {
+                    const rgb888 a = fa.px[i], b = fp.px[i];
+                    err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+                }
+                if (err < 2) continue;  // within rounding: no ratio
+                // observed (8-bit) includes up to 1 LSB of rounding: compare the bound with err - 1.
+                const double ratio = double(predicted) / 256.0 / double(err - 1);
+                EXPECT_GE(ratio, 1.0) << "n " << n << " scene " << scene_i << " trial " << t;
+                hist[ratio < 1 ? 0 : ratio < 2 ? 1 : ratio < 4 ? 2 : ratio < 8 ? 3 : ratio < 16 ? 4 : 5]++;
+            }
+        }
+    }
+    std::printf("level (a) predicted / observed: <1: %d, 1-2: %d, 2-4: %d, 4-8: %d, 8-16: %d, >=16: %d\n", hist[0],
+                hist[1], hist[2], hist[3], hist[4], hist[5]);
+}
