@@ -13,7 +13,9 @@ struct plot_point {
 };
 
 // Axes from 0 (x) and from the data's range (y), ticks with values, one square marker and a label per
-// point, the title at the top. Drawn through lib/'s draw2d.hpp and font.hpp into an RGB888 frame.
+// point (placed so that no two labels and no label and marker overlap), the Pareto front (points no
+// other beats in both smaller x and larger y) joined and marked in blue, the title at the top.
+// Drawn through lib/'s draw2d.hpp and font.hpp into an RGB888 frame.
 image_rgb scatter_plot(const std::vector<plot_point>& pts, const std::string& title, const std::string& x_label,
                        const std::string& y_label, int width = 720, int height = 480);
 
