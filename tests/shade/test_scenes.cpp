@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 
 #include "image/metrics.hpp"
 #include "reference/reference.hpp"
@@ -190,5 +191,34 @@ TEST(ShadeScenes, PointLightInsideTheMesh) {
         for (std::size_t i = 0; i < px.size(); ++i) img.pixels[i] = px[i].to_rgb8();
         EXPECT_LE(compare(img, ref).max_abs, 2);
         EXPECT_EQ(img.at(120, 120), (rgb8{s.mat.ambient.r, s.mat.ambient.g, s.mat.ambient.b}));
+    }
+}
+
+// Issue 10's accuracy targets on the standard scenes with one directional light, n = 32 (and with
+// the standard point light as well), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB
+// of the reference, adaptive 4 LSB within 5 (the bound: budget + 1 against phong, phong <= 1).
+TEST(ShadeScenes, AdaptiveTargetsAgainstTheReference) {
+    for (const char* name : {"sphere", "torus", "teapot", "bunny"}) {
+        const host_mesh m = scene_mesh(name);
+        for (bool point : {false, true})
+            for (const auto& [w, h] : {std::pair{240, 240}, std::pair{320, 240}, std::pair{480, 320}}) {
+                render_options o;
+                o.shininess = 32;
+                o.point_light = point;
+                o.width = w;
+                o.height = h;
+                o.reference = true;
+                const image_rgb ref = draw(m, o);
+                o.reference = false;
+                o.shading = shading_mode::adaptive;
+                o.budget_lsb = 1.0;
+                const image_error e1 = compare(draw(m, o), ref);
+                o.budget_lsb = 4.0;
+                const image_error e4 = compare(draw(m, o), ref);
+                std::printf("%-7s %s %dx%d adaptive 1 LSB: max %d mean %.4f | 4 LSB: max %d mean %.4f\n", name,
+                            point ? "dir+point" : "dir      ", w, h, e1.max_abs, e1.mean_abs, e4.max_abs, e4.mean_abs);
+                EXPECT_LE(e1.max_abs, 2) << name;
+                EXPECT_LE(e4.max_abs, 5) << name;
+            }
     }
 }
