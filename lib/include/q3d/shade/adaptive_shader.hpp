@@ -123,7 +123,8 @@ public:
             if (budget_ == 0 || !mesh_vertices(v)) return;
             if (!whole_known_) {
                 const std::int32_t* n[3] = {mesh_v_[0], mesh_v_[1], mesh_v_[2]};
-                whole_fits_ = whole_triangle_error(*lt_, (Features & feature_specular) != 0, noise_, n) <= budget_;
+                whole_fits_ = !whole_cannot_fit(n) &&
+                              whole_triangle_error(*lt_, (Features & feature_specular) != 0, noise_, n) <= budget_;
                 whole_known_ = true;
             }
             whole_ = whole_fits_;
@@ -161,6 +162,9 @@ public:
     [[nodiscard]] std::uint32_t segment_length() const { return length_; }
 
 private:
+    static constexpr std::uint64_t most(const std::uint64_t* a) {
+        return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]);
+    }
     // Varyings [from, from + M) of s as a span of M varyings.
     template <int M, int NV>
     static span<M> slice(const span<NV>& s, int from) {
@@ -257,8 +261,41 @@ private:
                                  std::uint64_t(std::int64_t(s.dv[2]) * s.dv[2]);
         const std::uint64_t w = approx_sqrt64(d2) >> 14;
         if (w >= (1u << 16)) return true;
-        auto most = [](const std::uint64_t* a) { return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]); };
         return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget_);
+    }
+    // A cheap lower bound of whole_triangle_error's curvature term (~40 operations a light, no
+    // division): W2 w^2 / 6 > budget with w^2 >= max_ij |n_i - n_j|^2 (|N| <= 1) and W2 at least the
+    // per-channel sum of 37/32 kd of the lights lit at some vertex plus the specular weight at the
+    // largest vertex N.H (spec_curvature_lo_). True: level (a) cannot fit, whole_triangle_error
+    // would say so too (speed only: a false here only means the full bound is computed).
+    bool whole_cannot_fit(const std::int32_t* const n[3]) const {
+        constexpr bool spec = (Features & feature_specular) != 0;
+        std::uint64_t w2[3] = {0, 0, 0};
+        for (int i = 0; i < lt_->dir_count; ++i) {
+            const light_term& t = lt_->dir[i];
+            std::int32_t hi = INT32_MIN, h = INT32_MIN;
+            for (int j = 0; j < 3; ++j) {
+                const std::int32_t d = t.l.x.raw() * n[j][0] + t.l.y.raw() * n[j][1] + t.l.z.raw() * n[j][2];
+                hi = d > hi ? d : hi;
+                if constexpr (spec) {
+                    const std::int32_t e = t.h.x.raw() * n[j][0] + t.h.y.raw() * n[j][1] + t.h.z.raw() * n[j][2];
+                    h = e > h ? e : h;
+                }
+            }
+            if (hi <= 0) continue;
+            const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
+            for (int c = 0; c < 3; ++c)
+                w2[c] += (std::uint64_t(t.kd[c]) * 37) / 32 + (spec && h > 0 ? (std::uint64_t(t.ks[c]) * spec_curvature_lo_[bin]) >> 15 : 0);
+        }
+        std::uint64_t d2 = 0;  // max |n_i - n_j|^2, 2.28
+        for (int i = 0; i < 3; ++i)
+            for (int j = i + 1; j < 3; ++j) {
+                const std::int64_t dx = n[i][0] - n[j][0], dy = n[i][1] - n[j][1], dz = n[i][2] - n[j][2];
+                const std::uint64_t d = std::uint64_t(dx * dx + dy * dy + dz * dz);
+                d2 = d > d2 ? d : d2;
+            }
+        // W2 * d2 / 2^28 / 6 > budget (8.8 LSB both).
+        return detail::sat_mul(most(w2), d2) > detail::sat_mul(std::uint64_t(6) * budget_, std::uint64_t(1) << 28);
     }
     template <int NV>
     std::uint32_t pick_length(const span<NV>& s) const {
