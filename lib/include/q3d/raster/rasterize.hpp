@@ -20,6 +20,7 @@
 #pragma once
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "q3d/raster/config.hpp"
 #include "q3d/raster/edge_dda.hpp"
@@ -37,6 +38,15 @@ template <int NV>
                                                     const screen_vertex<NV>& c) {
     return (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) - (std::int64_t(b.y) - a.y) * (std::int64_t(c.x) - a.x);
 }
+
+// A span shader may have `void begin_triangle(const screen_vertex<NV>& a, b, c)`: called once per
+// triangle that produces spans (after culling and rejection), before its first span.
+template <class S, class V, class = void>
+struct has_begin_triangle : std::false_type {};
+template <class S, class V>
+struct has_begin_triangle<S, V, std::void_t<decltype(std::declval<S&>().begin_triangle(
+                                    std::declval<const V&>(), std::declval<const V&>(), std::declval<const V&>()))>>
+    : std::true_type {};
 
 namespace detail {
 
@@ -150,6 +160,7 @@ template <int NV, bool Narrow, class SpanFn>
     if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
     const std::int32_t y_mid = (v1->y - (std::int32_t(1) << n) / 2 + (std::int32_t(1) << n) - 1) >> n;
 
+    if constexpr (has_begin_triangle<std::remove_reference_t<SpanFn>, screen_vertex<NV>>::value) fn.begin_triangle(a, b, c);
     constexpr bool depth = span_uses_depth_v<SpanFn>;
     const triangle_planes<NV, depth> planes =
         make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey);

@@ -79,18 +79,19 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 }
 
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
+// cache: adaptive_varyings<Features> (6) varyings a vertex (normal + vertex lighting or position), in any of
+//   the cache forms above (clip_vertex, frame_vertex, band_frame).
 template <unsigned Features, class Target, class Depth, int MaxLights,
-          class Vertices = clip_vertex<smooth_varyings<Features>>>
+          class Vertices = clip_vertex<adaptive_varyings<Features>>>
 [[nodiscard]] status draw_adaptive(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
                                    Vertices* cache = nullptr) {
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    adaptive_state state{};
-    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, state, budget_q8, k_max);
-    adaptive_triangle<Features> tri{&state};
-    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, tri, shader, cache);
+    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
+    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec},
+                                                     shader.triangle_hook(), shader, cache);
 }
 
 } // namespace q3d::shade
