@@ -35,7 +35,7 @@ cmake --build "$pi_native" -j "$jobs" --target q3d-pi
 for preset in aarch64 armhf; do
     pi_start=$(date +%s)
     cmake --build "$root/build/$preset" -j "$jobs" --target "${pi_targets[@]}"
-    ctest --test-dir "$root/build/$preset" -R 'GpioLines|GpioReal|LinuxSpidev|LinuxPlan|DoubleBuffer|PanelDriver' -j "$jobs" \
+    ctest --test-dir "$root/build/$preset" -R 'GpioLines|GpioReal|LinuxSpidev|LinuxPlan|ThreadedBus|DoubleBuffer|PanelDriver' -j "$jobs" \
         --output-on-failure || { echo "cross: $preset port tests FAILED under qemu-user"; status=1; }
     emu=qemu-aarch64; [ "$preset" = armhf ] && emu=qemu-arm
     tri=aarch64-linux-gnu; [ "$preset" = armhf ] && tri=arm-linux-gnueabihf

@@ -19,7 +19,7 @@ q3d_test(q3d_panel_end_to_end test_end_to_end.cpp test_partial.cpp test_scene_to
 target_link_libraries(q3d_panel_end_to_end PRIVATE q3d_ports q3d_host)
 
 if(TARGET q3d_port_linux)
-  q3d_test(q3d_panel_linux test_linux_transport.cpp test_gpio_real.cpp)
+  q3d_test(q3d_panel_linux test_linux_transport.cpp test_gpio_real.cpp test_threaded_bus.cpp)
   target_link_libraries(q3d_panel_linux PRIVATE q3d_port_linux)
 
   # The GPIO line logic over recording doubles of libgpiod, one per API version, each compiled against
