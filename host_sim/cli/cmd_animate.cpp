@@ -7,6 +7,7 @@
 #include "cli/contact_sheet.hpp"
 #include "cli/png_out.hpp"
 #include "cli/render_setup.hpp"
+#include "render/blank.hpp"
 
 namespace q3d::sim {
 
@@ -21,12 +22,13 @@ std::string frame_path(const std::string& prefix, int i) {
 } // namespace
 
 int cmd_animate(int argc, char** argv) {
-    arg_parser p("animate", "Render a turntable: N frames turning the model once about the vertical axis, "
+    arg_parser p("animate", "Render a turntable: N frames turning the model once about an axis (--axis), "
                             "written as PREFIX-000.png ... and a contact sheet PREFIX-sheet.png.");
     render_request req;
     int frames = 24;
     std::string prefix;
     add_render_options(p, req, true);
+    p.choice_option("--axis", {"x", "y", "z"}, "the model axis the turntable turns about", &req.axis);
     p.int_option("--frames", "N", "number of frames in one turn", &frames, 1, 3600);
     p.string_option("--output", "PREFIX", "path prefix of the frames (default: SCENE)", &prefix, 'o');
     p.epilog("example:\n  q3d-sim animate --scene bunny --frames 36 -o out/bunny\n");
@@ -37,10 +39,11 @@ int cmd_animate(int argc, char** argv) {
     host_mesh mesh;
     std::string err;
     if (!load_request_mesh(req, mesh, err)) return fail(err);
-    render_options opt = to_render_options(req);
+    render_options opt = to_render_options(req, mesh);
     const bool gray = is_gray_output(opt);
 
     contact_sheet sheet(frames, opt.width, opt.height);
+    int blank_frames = 0;
     progress_line progress("animate", frames, p.quiet());
     for (int i = 0; i < frames; ++i) {
         // The binary angle of frame i: i/N of a turn, exact in 16 bits for N dividing 65536.
@@ -60,10 +63,13 @@ int cmd_animate(int argc, char** argv) {
         }
         const std::string path = frame_path(prefix, i);
         if (!ok || !write_render_png(path, img, gray, err)) return fail(err);
+        // Say why for the first blank frame, then count the others.
+        if (looks_blank(drawn_pixels(img), img.pixels.size()) && blank_frames++ == 0) warn_blank(path, mesh, opt, img);
         sheet.place(i, img);
         progress.step(i + 1);
     }
     progress.finish();
+    if (blank_frames > 1) warn(std::to_string(blank_frames) + " of " + std::to_string(frames) + " frames are blank");
     const std::string sheet_path = prefix + "-sheet.png";
     if (!write_png(sheet_path, sheet.image(), err)) return fail(err);
     if (!p.quiet())

@@ -33,7 +33,7 @@ int cmd_demo(int argc, char** argv) {
     host_mesh mesh;
     std::string err;
     if (!load_request_mesh(req, mesh, err)) return fail(err);
-    const render_options opt = to_render_options(req);
+    const render_options opt = to_render_options(req, mesh);
 
     image_rgb img;
     std::vector<double> ms;

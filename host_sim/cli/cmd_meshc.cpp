@@ -50,6 +50,7 @@ int cmd_meshc(int argc, char** argv) {
     const bool loaded = file.empty() ? make_scene_mesh(scene, seed, mesh, err) : load_mesh(file, mesh, warnings, err);
     for (const std::string& w : warnings) warn(w);
     if (!loaded) return fail(err);
+    if (!mesh.scale_note.empty()) warn(mesh.scale_note);
     std::size_t bytes = 0;
     const std::string text = mesh_header(mesh, name, file.empty() ? "scene " + scene : file, bytes);
     if (!write_text_file(out, text, err)) return fail(err);

@@ -9,6 +9,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_setup.hpp"
 #include "panel/panel_session.hpp"
 #include "q3d/ports/panels.hpp"
 #include "render/render.hpp"
@@ -68,7 +69,9 @@ int cmd_panel(int argc, char** argv) {
                   4096);
     p.int_option("--rotation", "R", "quarter turns clockwise", &rotation, 0, 3);
     p.flag("--mirror", "mirror the image horizontally", &mirror);
-    p.string_option("--scene", "NAME", "render a built-in scene (see q3d-sim render --help)", &scene);
+    p.choice_option("--scene", scene_names(), "render a built-in scene (see q3d-sim render --help)", &scene);
+    render_request camera;
+    add_camera_options(p, camera);
     p.flag("--pattern", "the test pattern (the default without --scene)", &pattern);
     p.flag("--partial", "send only what changed between frames", &partial);
     p.choice_option("--diff", {"prev", "rows", "bands"},
@@ -89,6 +92,7 @@ int cmd_panel(int argc, char** argv) {
     }
     if (!scene.empty() && pattern) return p.usage_error("--scene and --pattern exclude each other");
     if (spi_hz == 0) return p.usage_error("--spi-hz must be positive");
+    if (const int rc = check_render_request(p, camera); rc >= 0) return rc;
 
     const ports::panel_config* cfg = ports::find_panel(panel_name.c_str(), w, h);
     if (cfg == nullptr)
@@ -103,6 +107,9 @@ int cmd_panel(int argc, char** argv) {
                : diff_word == "bands" ? diff_mode::band_hashes
                                       : diff_mode::previous_frame;
     parse_misconfig(fault_word, opt.fault);
+    if (opt.fault == panel_misconfig::offset && cfg->offsets[rotation].x == 0 && cfg->offsets[rotation].y == 0)
+        warn(std::string("--fault offset: ") + cfg->controller + " " + cfg->variant + " has no offset in rotation " +
+             std::to_string(rotation) + ", so the glass is unchanged; try --panel st7789 --size 135x240");
 
     panel_session session;
     std::string err;
@@ -121,8 +128,12 @@ int cmd_panel(int argc, char** argv) {
         if (!make_scene_mesh(scene, 1, mesh, err)) return fail(err);
         ropt.width = session.width();
         ropt.height = session.height();
-        ropt.format = pixel_format::rgb565;
+        // Rendered in the panel's own format: an 18-bit panel gets 6 bits per channel, not RGB565's 5.
+        ropt.format = cfg->bytes_per_pixel() == 3 ? pixel_format::rgb666 : pixel_format::rgb565;
+        const render_options cam = to_render_options(camera, mesh);
+        ropt.camera = cam.camera;
     }
+    bool warned_blank = false;
     std::uint64_t later_bytes = 0;
     double later_seconds = 0;
     for (int f = 0; f < frames; ++f) {
@@ -132,6 +143,7 @@ int cmd_panel(int argc, char** argv) {
             image_rgb img;
             ropt.turn = static_cast<std::uint16_t>((65536u / 90u) * unsigned(f));  // 4 degrees per frame
             ok = render(mesh, ropt, img, err) && session.send_frame(img, sent, err);
+            if (ok && !warned_blank) warned_blank = warn_blank("frame " + std::to_string(f + 1), mesh, ropt, img);
         } else {
             const std::string note = frames > 1 ? "frame " + std::to_string(f + 1) : std::string();
             ok = session.send_pattern(frames > 1 ? note.c_str() : nullptr, sent, err);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/png_out.hpp"
 #include "cli/render_setup.hpp"
+#include "render/views.hpp"
 
 namespace q3d::sim {
 
@@ -15,7 +16,8 @@ const char* examples =
     "examples:\n"
     "  q3d-sim render --scene torus --shading phong -o torus.png\n"
     "  q3d-sim render --mesh model.stl --size 320x240 --format rgb565\n"
-    "  q3d-sim render --scene fan --seed 7 --view overdraw -o fan-overdraw.png\n";
+    "  q3d-sim render --scene fan --seed 7 --view overdraw -o fan-overdraw.png\n"
+    "  q3d-sim render --mesh part.stl --yaw 90 --pitch 0 --distance 2.5 --fov 30\n";
 
 } // namespace
 
@@ -33,16 +35,18 @@ int cmd_render(int argc, char** argv) {
     host_mesh mesh;
     std::string err;
     if (!load_request_mesh(req, mesh, err)) return fail(err);
-    const render_options opt = to_render_options(req);
+    const render_options opt = to_render_options(req, mesh);
 
     const auto t0 = std::chrono::steady_clock::now();
     bool ok = false;
     if (opt.view == view_mode::overdraw) {
         image_gray counts;
         ok = render_overdraw(mesh, opt, counts, err) && write_png(out, counts, err);
+        if (ok) warn_blank(out, mesh, opt, gray_to_rgb(counts));
     } else {
         image_rgb img;
         ok = render(mesh, opt, img, err) && write_render_png(out, img, is_gray_output(opt), err);
+        if (ok) warn_blank(out, mesh, opt, img);
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!ok) return fail(err);

@@ -5,7 +5,9 @@
 #include <stb_image_write.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <vector>
 
 namespace q3d::sim {
 
@@ -28,25 +30,46 @@ struct fnv1a64 {
     }
 };
 
-} // namespace
+void append_bytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    out->insert(out->end(), bytes, bytes + size);
+}
 
-bool write_png(const std::string& path, const image_rgb& img, std::string& err) {
-    if (!valid_size(img.width, img.height, img.pixels.size(), err)) return false;
-    static_assert(sizeof(rgb8) == 3, "rgb8 must be packed bytes for stb");
-    if (!stbi_write_png(path.c_str(), img.width, img.height, 3, img.pixels.data(), img.width * 3)) {
+// Encode in memory, then write and close the file checking each step: stbi_write_png's own result does
+// not see a failing flush or close (a full disk, /dev/full).
+bool write_png_file(const std::string& path, int w, int h, int channels, const void* pixels, std::string& err) {
+    std::vector<unsigned char> png;
+    if (!stbi_write_png_to_func(append_bytes, &png, w, h, channels, pixels, w * channels)) {
+        err = "cannot encode " + path + " as PNG";
+        return false;
+    }
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (f == nullptr) {
         err = "cannot write " + path + ": " + std::strerror(errno);
+        return false;
+    }
+    const bool written = std::fwrite(png.data(), 1, png.size(), f) == png.size() && std::fflush(f) == 0;
+    const int write_errno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!written || !closed) {
+        err = "cannot write " + path + ": " + std::strerror(written ? errno : write_errno);
         return false;
     }
     return true;
 }
 
+} // namespace
+
+bool write_png(const std::string& path, const image_rgb& img, std::string& err) {
+    if (!valid_size(img.width, img.height, img.pixels.size(), err)) return false;
+    static_assert(sizeof(rgb8) == 3, "rgb8 must be packed bytes for stb");
+    return write_png_file(path, img.width, img.height, 3, img.pixels.data(), err);
+}
+
 bool write_png(const std::string& path, const image_gray& img, std::string& err) {
     if (!valid_size(img.width, img.height, img.pixels.size(), err)) return false;
-    if (!stbi_write_png(path.c_str(), img.width, img.height, 1, img.pixels.data(), img.width)) {
-        err = "cannot write " + path + ": " + std::strerror(errno);
-        return false;
-    }
-    return true;
+    return write_png_file(path, img.width, img.height, 1, img.pixels.data(), err);
 }
 
 bool read_png(const std::string& path, image_rgb& img, std::string& err) {

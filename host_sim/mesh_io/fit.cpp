@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <unordered_map>
 
 #include "mesh_io/normals.hpp"
@@ -99,6 +100,13 @@ std::size_t merged_by_rounding(const raw_mesh& in, const used_vertices& u, const
     return exact.size() - grid.size();
 }
 
+// A number for a message: 6 significant digits (std::to_string of 1e308 prints 309 digits).
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 } // namespace
 
 bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::vector<std::string>& warnings,
@@ -111,7 +119,7 @@ bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::
             file_normals = false;
         } else {
             const raw_vec3& v = in.normals[std::size_t(n)];
-            if (!(v.x * v.x + v.y * v.y + v.z * v.z > 1e-300)) file_normals = false;
+            if (!(std::hypot(v.x, v.y, v.z) > 0.0)) file_normals = false;
         }
     }
     if (!in.corner_normals.empty() && !file_normals)
@@ -153,7 +161,7 @@ bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::
         }
         if (u.nrm[i] >= 0) {
             const raw_vec3& n = in.normals[std::size_t(u.nrm[i])];
-            const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+            const double len = std::hypot(n.x, n.y, n.z);  // no overflow of the squares (1e154 and beyond)
             q.n[0] = clamp_unit(std::round(n.x / len * 16384.0));
             q.n[1] = clamp_unit(std::round(n.y / len * 16384.0));
             q.n[2] = clamp_unit(std::round(n.z / len * 16384.0));
@@ -211,17 +219,22 @@ bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::
     else if (dropped > 0)
         warnings.push_back(name + ": " + std::to_string(dropped) + " degenerate triangles (repeated corners) dropped");
 
+    // The render never uses the scale (framing.hpp); only meshc stores it, so it reports this note.
     const double scale_raw = std::round(half * 65536.0);
+    out.scale_note.clear();
     if (scale_raw > 2147483647.0) {
         out.scale = q16_16::max();
-        warnings.push_back(name + ": the model's half-size " + std::to_string(half) +
-                           " exceeds q16_16 (32767); its scale saturates (the shape is kept)");
+        out.scale_note = name + ": the model's half-size " + short_number(half) +
+                         " exceeds q16_16 (32767); its scale saturates (the shape is kept)";
     } else if (scale_raw < 1) {
         out.scale = q16_16::epsilon();
-        warnings.push_back(name + ": the model's half-size is below q16_16's step (1/65536); its scale is rounded up "
-                                  "(the shape is kept)");
+        out.scale_note = name + ": the model's half-size " + short_number(half) +
+                         " is below q16_16's step (1/65536); its scale is rounded up (the shape is kept)";
     } else {
         out.scale = q16_16::from_raw(static_cast<std::int32_t>(scale_raw));
+        if (std::fabs(scale_raw - half * 65536.0) > half * 65536.0 / 256)
+            out.scale_note = name + ": the model's half-size " + short_number(half) + " is stored as " +
+                             short_number(scale_raw / 65536.0) + " in q16_16 (more than 0.4 % off)";
     }
     return true;
 }

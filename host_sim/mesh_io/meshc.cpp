@@ -47,8 +47,9 @@ bool is_valid_mesh_name(const std::string& name) {
     if (!alpha(name[0])) return false;
     for (char c : name)
         if (!alpha(c) && !(c >= '0' && c <= '9')) return false;
-    if (name.size() >= 2 && name[0] == '_' && (name[1] == '_' || (name[1] >= 'A' && name[1] <= 'Z')))
+    if (name.size() >= 2 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z')
         return false;  // reserved for the implementation
+    if (name.find("__") != std::string::npos) return false;  // a double underscore anywhere is reserved too
     for (const char* k : cpp_keywords)
         if (name == k) return false;
     return true;

@@ -221,6 +221,14 @@ bool parse_obj(std::string_view text, const std::string& name, raw_mesh& out, st
     out = raw_mesh{};
     std::size_t start = 0;
     if (!check_text(text, name, start, err)) return false;
+    // Classic Mac OS line ends (CR only): read them as LF.
+    std::string lf;
+    if (text.find('\r') != std::string_view::npos && text.find('\n') == std::string_view::npos) {
+        lf.assign(text);
+        for (char& c : lf)
+            if (c == '\r') c = '\n';
+        text = lf;
+    }
     const bool blank = text.find_first_not_of(" \t\r\n", start) == std::string_view::npos;
     parser p(name, out, warnings, err);
     while (start < text.size()) {

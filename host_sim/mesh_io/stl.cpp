@@ -41,7 +41,13 @@ bool parse_binary(std::string_view d, const std::string& name, raw_mesh& out, st
         err = located(name, 0, "too short for a binary STL (" + std::to_string(d.size()) + " bytes; the header alone is 84)");
         return false;
     }
-    const std::uint64_t n = read_u32(d.data() + 80);
+    std::uint64_t n = read_u32(d.data() + 80);
+    const std::uint64_t body = d.size() - header_bytes;
+    if (n == 0 && body >= facet_bytes && body % facet_bytes == 0) {  // streaming exporters leave the count 0
+        n = body / facet_bytes;
+        warnings.push_back(located(name, 0, "the header's triangle count is 0 but the file holds " + std::to_string(n) +
+                                                " triangles; loaded them"));
+    }
     const std::uint64_t need = header_bytes + n * facet_bytes;
     if (need > d.size()) {
         err = located(name, 0, "truncated binary STL: the header says " + std::to_string(n) + " triangles (" +
@@ -180,11 +186,18 @@ bool exact_binary_size(std::string_view d) {
     return d.size() >= header_bytes && header_bytes + std::uint64_t(read_u32(d.data() + 80)) * facet_bytes == d.size();
 }
 
+// Without the NUL bytes some tools append to a text file.
+std::string_view without_trailing_nuls(std::string_view d) {
+    while (!d.empty() && d.back() == '\0') d.remove_suffix(1);
+    return d;
+}
+
 } // namespace
 
 bool is_binary_stl(std::string_view d) {
     if (exact_binary_size(d)) return true;
     if (!starts_with_solid(d)) return true;
+    d = without_trailing_nuls(d);
     // "solid" but not text: binary with a header that happens to start so.
     const std::size_t probe = d.size() < 512 ? d.size() : 512;
     return std::memchr(d.data(), '\0', probe) != nullptr;
@@ -202,7 +215,7 @@ bool parse_stl(std::string_view data, const std::string& name, raw_mesh& out, st
         return false;
     }
     if (is_binary_stl(data)) return parse_binary(data, name, out, warnings, err);
-    return parse_ascii(data, name, out, err);
+    return parse_ascii(without_trailing_nuls(data), name, out, err);
 }
 
 } // namespace q3d::sim

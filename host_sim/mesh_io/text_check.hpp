@@ -1,4 +1,4 @@
-// host_sim/mesh_io/text_check.hpp - is this text the loaders can read (ASCII / UTF-8)?
+// host_sim/mesh_io/text_check.hpp - is this text the loaders can read (ASCII, UTF-8 or any 8-bit names)?
 #pragma once
 #include <cstddef>
 #include <string>
@@ -6,9 +6,10 @@
 
 namespace q3d::sim {
 
-// Checks `data` is UTF-8 (a UTF-8 byte-order mark is allowed and skipped: `body_offset` says where the
-// text starts). UTF-16/32 byte-order marks, NUL bytes and invalid UTF-8 sequences are refused with
-// err = "NAME:LINE: reason".
+// Checks `data` is 8-bit text (a UTF-8 byte-order mark is allowed and skipped: `body_offset` says where
+// the text starts). UTF-16/32 byte-order marks and NUL bytes are refused with err = "NAME:LINE: reason".
+// Other bytes pass: names and comments are bytes to the loaders (Latin-1 names from older exporters are
+// common and never used), while number fields stay strict (their parsers refuse any stray byte).
 bool check_text(std::string_view data, const std::string& name, std::size_t& body_offset, std::string& err);
 
 } // namespace q3d::sim

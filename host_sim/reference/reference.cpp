@@ -85,12 +85,14 @@ ref_lighting make_ref_lighting(const shade::light_set<scene_max_lights>& ls, con
     }
     r.shininess = m.shininess;
     r.local_viewer = ls.viewer == shade::viewer_kind::local;
+    r.two_sided = ls.two_sided;
     return r;
 }
 
 std::array<double, 3> ref_light_at(const ref_lighting& rl, vec n, vec p) {
     n = unit(n);
     const vec v = rl.local_viewer ? unit({-p[0], -p[1], -p[2]}) : vec{0.0, 0.0, 1.0};
+    if (rl.two_sided && dot(n, v) < 0.0) n = {-n[0], -n[1], -n[2]};
     vec I = rl.ambient;
     for (const ref_light& l : rl.lights) {
         const vec L = l.point ? unit({l.v[0] - p[0], l.v[1] - p[1], l.v[2] - p[2]}) : l.v;

@@ -29,6 +29,7 @@ struct ref_lighting {
     std::vector<ref_light> lights;
     int shininess = 1;
     bool local_viewer = false;
+    bool two_sided = false;  // N.V < 0: N negated (feature_two_sided)
 };
 
 ref_lighting make_ref_lighting(const shade::light_set<scene_max_lights>& ls, const shade::material& m);

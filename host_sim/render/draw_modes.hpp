@@ -38,11 +38,11 @@ struct mode_params {
 mode_params mode_params_of(const render_options& o);
 scene_params scene_params_of(const render_options& o);
 
-template <class Target, class Depth>
-status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
-                 vertex_caches& vc) {
+template <unsigned TwoSided, class Target, class Depth>
+status draw_mode_sided(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target,
+                       Depth* depth, vertex_caches& vc) {
     return shade::with_features(s.lt.features, [&](auto f) -> status {
-        constexpr unsigned F = decltype(f)::value;
+        constexpr unsigned F = decltype(f)::value | TwoSided;
         constexpr int NV = shade::smooth_varyings<F>;
         switch (mp.mode) {
         case shading_mode::flat:
@@ -59,6 +59,15 @@ status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params
         }
         return status::bad_argument;
     });
+}
+
+// with_features dispatches the lighting-model bits; the two-sided bit is added here (light.hpp).
+template <class Target, class Depth>
+status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
+                 vertex_caches& vc) {
+    if ((s.lt.features & shade::feature_two_sided) != 0)
+        return draw_mode_sided<shade::feature_two_sided>(s, cfg, mp, target, depth, vc);
+    return draw_mode_sided<0u>(s, cfg, mp, target, depth, vc);
 }
 
 } // namespace q3d::sim

@@ -96,6 +96,9 @@ scene_params scene_params_of(const render_options& o) {
     p.shininess = o.shininess;
     p.point_light = o.point_light;
     p.cull_back = o.cull_back;
+    p.two_sided = o.two_sided;
+    p.turn_axis = o.turn_axis;
+    p.camera = o.camera;
     return p;
 }
 
@@ -124,6 +127,7 @@ bool render(const host_mesh& mesh, const render_options& opt, image_rgb& out, st
     case pixel_format::rgb565: return render_shaded<rgb565>(s, opt, out, err);
     case pixel_format::rgb888: return render_shaded<rgb888>(s, opt, out, err);
     case pixel_format::gray8: return render_shaded<gray8>(s, opt, out, err);
+    case pixel_format::rgb666: return render_shaded<rgb666>(s, opt, out, err);
     }
     err = "unknown pixel format";
     return false;

@@ -5,12 +5,13 @@
 #include <string>
 
 #include "image/image.hpp"
+#include "render/framing.hpp"
 #include "scenes/host_mesh.hpp"
 
 namespace q3d::sim {
 
 enum class shading_mode { flat, gouraud, phong, combined, adaptive };
-enum class pixel_format { rgb565, rgb888, gray8 };
+enum class pixel_format { rgb565, rgb888, gray8, rgb666 };
 enum class view_mode { shaded, overdraw, depth, normals };
 
 struct render_options {
@@ -21,16 +22,19 @@ struct render_options {
     pixel_format format = pixel_format::rgb888;
     int band_lines = 0;         // 0: full frame; else render in bands of this many lines
     bool cull_back = true;
+    bool two_sided = false;     // light the back of a face like its front (open meshes, no culling)
     view_mode view = view_mode::shaded;
     std::uint32_t seed = 1;
     bool reference = false;     // the double-precision reference instead of lib/
-    std::uint16_t turn = 0;     // model rotation about the vertical axis, binary angle (2^16 = a turn)
+    std::uint16_t turn = 0;     // model rotation about the turn axis, binary angle (2^16 = a turn)
+    int turn_axis = 1;          // 0, 1, 2: the model turns about x, y, z
+    camera_params camera;       // camera.framed: the orbit camera of framing.hpp, else the scenes' fixed one
     int shininess = 32;
     bool point_light = true;    // one directional light plus (when true) one point light
 };
 
 // Render `mesh` with the scene setup (camera fitted to the unit-size mesh, lights, material) into `out`
-// (RGB888 whatever the format: RGB565 and gray8 are expanded exactly; overdraw/depth views are gray in
+// (RGB888 whatever the format: RGB565, RGB666 and gray8 are expanded exactly; overdraw/depth views are gray in
 // all three channels). False + err on a bad option or a library status.
 bool render(const host_mesh& mesh, const render_options& opt, image_rgb& out, std::string& err);
 

@@ -10,16 +10,8 @@ namespace q3d::sim {
 namespace {
 q16_16 q(int num, int den) { return q16_16::ratio(num, den); }
 
-} // namespace
-
-bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s, std::string& err) {
-    s.mesh = hm.view();
-    s.lights = shade::light_set<scene_max_lights>{};
-    if (p.width <= 0 || p.height <= 0) {
-        err = "bad frame size";
-        return false;
-    }
-    mat4 view{}, proj{};
+// The built-in scenes' camera (today's framing: their goldens depend on it).
+bool fixed_camera(const q3d::mesh& m, const scene_params& p, mat4& model, mat4& view, mat4& proj, std::string& err) {
     const vec3_16 eye{q(0, 1), q(0, 1), q(31, 10)}, target{q(0, 1), q(0, 1), q(0, 1)}, up{q(0, 1), q(1, 1), q(0, 1)};
     if (look_at(eye, target, up, view) != status::ok) {
         err = "camera setup failed";
@@ -30,8 +22,33 @@ bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s
         return false;
     }
     // Undo the mesh's scale so the fitted [-1, 1] positions are the unit-size model.
-    const q16_16 unfit = s.mesh.scale.raw() > 0 ? q16_16::ratio(65536, s.mesh.scale.raw()) : q16_16::one();
-    const mat4 model = rotation_y(p.turn) * scale_matrix(unfit);
+    const q16_16 unfit = m.scale.raw() > 0 ? q16_16::ratio(65536, m.scale.raw()) : q16_16::one();
+    model = rotation_y(p.turn) * scale_matrix(unfit);
+    return true;
+}
+
+} // namespace
+
+bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s, std::string& err) {
+    s.mesh = hm.view();
+    s.lights = shade::light_set<scene_max_lights>{};
+    if (p.width <= 0 || p.height <= 0) {
+        err = "bad frame size";
+        return false;
+    }
+    mat4 model{}, view{}, proj{};
+    q16_16 light_z = q(-8, 5);  // view space: 1.5 units in front of the model centre
+    if (p.camera.framed) {
+        framed_view fv;
+        if (!frame_mesh(hm, p.camera, p.turn, p.turn_axis, p.width, p.height, fv, err)) return false;
+        s.mesh.scale = q16_16::one();  // the framing works on the q2_14 positions: units do not matter
+        model = fv.model;
+        view = fv.view;
+        proj = fv.proj;
+        light_z = q16_16::from_raw(static_cast<std::int32_t>((1.5 - fv.eye_distance) * 65536.0));
+    } else if (!fixed_camera(s.mesh, p, model, view, proj, err)) {
+        return false;
+    }
     s.st = shade::rigid_shade_transform(make_transform(s.mesh, model, view, proj), 12);
 
     shade::light dir{};
@@ -42,11 +59,12 @@ bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s
     if (p.point_light) {
         shade::light pt{};
         pt.kind = shade::light_kind::point;
-        pt.vector = {q(3, 2), q(1, 1), q(-8, 5)};  // view space: up right, 1.5 units in front of the mesh
+        pt.vector = {q(3, 2), q(1, 1), light_z};  // view space: up right, in front of the mesh
         pt.color = {170, 150, 120};
         s.lights.add(pt);
     }
     s.lights.ambient = {255, 255, 255};
+    s.lights.two_sided = p.two_sided;
     s.lights.viewer = p.local_viewer ? shade::viewer_kind::local : shade::viewer_kind::infinite;
     s.mat.ambient = {28, 24, 22};
     s.mat.diffuse = {200, 130, 96};

@@ -1,8 +1,10 @@
 // host_sim/render/scene_setup.hpp - the standard scene around a unit-size mesh, as lib/ inputs.
 //
-// Camera: at +z looking at the origin, vertical field of view 40 degrees, distance 3.1 units, so a
-// mesh fitted into [-1, 1]^3 (after undoing its `scale`) fills most of a square frame at any turn.
-// Model: rotation about +y by `turn`, then the mesh's unit fit. Lights (view space): one white-ish
+// Camera, built-in scenes (camera.framed false): at +z looking at the origin, vertical field of view 40
+// degrees, distance 3.1 units, so a mesh fitted into [-1, 1]^3 (after undoing its `scale`) fills most of
+// a square frame at any turn; model: rotation about +y by `turn`, then the mesh's unit fit. Meshes and
+// any camera option (camera.framed true): the orbit camera of framing.hpp around the bounding sphere,
+// independent of the mesh's scale; the point light then sits 1.5 radii in front of the model centre. Lights (view space): one white-ish
 // directional light from the upper left front and one warm point light up right in front; a viewer
 // at infinity. Material: terracotta diffuse, white-ish specular, the given shininess.
 // Both the lib/ render and the double reference read the scene from here, so they see the same one.
@@ -15,6 +17,7 @@
 #include "q3d/shade/setup.hpp"
 #include "q3d/shade/specular.hpp"
 #include "q3d/shade/vertex.hpp"
+#include "render/framing.hpp"
 #include "scenes/host_mesh.hpp"
 
 namespace q3d::sim {
@@ -46,7 +49,10 @@ struct scene_params {
     int shininess = 32;
     bool point_light = true;
     bool cull_back = true;
+    bool two_sided = false;  // light the back of a face as its front (feature_two_sided)
     bool local_viewer = false;
+    int turn_axis = 1;       // 0, 1, 2: the model turns about x, y, z
+    camera_params camera;
 };
 
 // Fills `out` in place. False + err on a library status (a bad size, shininess out of range, ...).

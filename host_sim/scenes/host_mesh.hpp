@@ -1,6 +1,7 @@
 // host_sim/scenes/host_mesh.hpp - a mesh owned by host vectors, viewable as a q3d::mesh.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "q3d/mesh.hpp"
@@ -13,6 +14,7 @@ struct host_mesh {
     std::vector<std::uint8_t> colors;     // RGB888 per vertex (empty: none)
     std::vector<std::uint16_t> indices;   // CCW triangles
     q16_16 scale = q16_16::one();
+    std::string scale_note;  // set by the fit when `scale` is far from the file's half-size (meshc warns)
 
     q3d::mesh view() const {
         q3d::mesh m;

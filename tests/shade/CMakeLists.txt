@@ -22,3 +22,7 @@ q3d_warnings(q3d_shade_gouraud_only)
 add_test(NAME q3d_shade_gouraud_links_no_phong
          COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:q3d_shade_gouraud_only> -DNM=${CMAKE_NM}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_phong.cmake)
+
+# The two-sided lighting feature bit (issue 13).
+q3d_test(q3d_shade_two_sided test_two_sided.cpp)
+q3d_warnings(q3d_shade_two_sided)

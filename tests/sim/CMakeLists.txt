@@ -46,3 +46,12 @@ q3d_sim_test(q3d_sim_cli test_cli.cpp)
 add_dependencies(q3d_sim_cli q3d-sim)
 target_compile_definitions(q3d_sim_cli PRIVATE Q3D_SIM_EXE="$<TARGET_FILE:q3d-sim>"
   Q3D_SIM_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/cli-scratch")
+
+# Random extreme scenes through every shading mode (UBSan in the sanitize preset fails on any overflow).
+q3d_sim_test(q3d_sim_extreme_scenes test_extreme_scenes.cpp)
+
+# Loader details (Latin-1 names, CR line ends, STL count 0, trailing NUL, reserved names, huge normals).
+q3d_sim_test(q3d_sim_loader_details test_loader_details.cpp)
+
+# The viewer's camera: unit-independent framing, planar meshes, --cull auto, blank frames explained.
+q3d_sim_test(q3d_sim_framing test_framing.cpp)

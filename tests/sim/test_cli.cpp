@@ -175,7 +175,7 @@ TEST(SimCli, DiffReportsMetricsAndWritesAHeatmap) {
 }
 
 TEST(SimCli, RenderWritesPngs) {
-    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    ASSERT_TRUE(render_available()) << "q3d-sim render fails on the cube";
     std::remove((scratch() + "/teapot.png").c_str());
     const result r = run("render --size 64x48");
     EXPECT_EQ(r.code, 0) << r.err;
@@ -191,7 +191,7 @@ TEST(SimCli, RenderWritesPngs) {
 }
 
 TEST(SimCli, OverdrawViewCountsFragments) {
-    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    ASSERT_TRUE(render_available()) << "q3d-sim render fails on the cube";
     // The fan covers the viewport and beyond: a watertight rasterizer writes every pixel exactly once.
     const result r = run("render --scene fan --seed 3 --cull none --view overdraw --size 97x61 -o fan.png");
     ASSERT_EQ(r.code, 0) << r.err;
@@ -204,7 +204,7 @@ TEST(SimCli, OverdrawViewCountsFragments) {
 }
 
 TEST(SimCli, DemoWritesItsPngAndReports) {
-    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    ASSERT_TRUE(render_available()) << "q3d-sim render fails on the cube";
     std::remove((scratch() + "/q3d-demo.png").c_str());
     const result r = run("");
     EXPECT_EQ(r.code, 0) << r.err;
@@ -214,12 +214,74 @@ TEST(SimCli, DemoWritesItsPngAndReports) {
 }
 
 TEST(SimCli, AnimateWritesFramesAndASheet) {
-    if (!render_available()) GTEST_SKIP() << "render() not built yet";
+    ASSERT_TRUE(render_available()) << "q3d-sim render fails on the cube";
     const result r = run("animate --scene cube --frames 4 --size 32x32 -o spin");
     EXPECT_EQ(r.code, 0) << r.err;
     for (const char* f : {"spin-000.png", "spin-001.png", "spin-002.png", "spin-003.png", "spin-sheet.png"})
         EXPECT_TRUE(exists(scratch() + "/" + f)) << f;
     EXPECT_EQ(r.err.find('\r'), std::string::npos);  // no progress line when stderr is not a terminal
+}
+
+// Issue 13 item 6: errors that passed as success.
+TEST(SimCli, PngWriteFailuresFail) {
+    for (const char* cmd : {"render --scene cube --size 16x16 -o /dev/full", "-o /dev/full --size 16x16",
+                            "panel --pattern -o /dev/full"}) {
+        const result r = run(cmd);
+        EXPECT_EQ(r.code, 1) << cmd << "\n" << r.err;
+        EXPECT_NE(r.err.find("/dev/full"), std::string::npos) << cmd << "\n" << r.err;
+    }
+    write_file(scratch() + "/one.png", "");
+    ASSERT_EQ(run("render --scene cube --size 16x16 -o one.png").code, 0);
+    const result d = run("diff one.png one.png --heatmap /dev/full");
+    EXPECT_EQ(d.code, 1) << d.err;
+}
+
+TEST(SimCli, OptionsThatWouldBeIgnoredAreUsageErrors) {
+    EXPECT_EQ(run("render --scene cube --k 4 -o k.png").code, 2);
+    EXPECT_EQ(run("render --scene cube --budget 2 --shading phong -o b.png").code, 2);
+    EXPECT_EQ(run("render --scene cube --k 4 --shading combined --size 16x16 -o k.png").code, 0);
+    EXPECT_EQ(run("render --scene cube --reference --format rgb565 -o r.png").code, 2);
+    const result bogus = run("panel --scene bogus");
+    EXPECT_EQ(bogus.code, 2);
+    EXPECT_NE(bogus.err.find("teapot"), std::string::npos) << bogus.err;  // the list of scenes
+}
+
+TEST(SimCli, OffsetFaultWithoutOffsetsSaysSo) {
+    const result r = run("panel --panel ili9341 --pattern --fault offset -o fault.png");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("no offset in rotation 0"), std::string::npos) << r.err;
+}
+
+// Issue 13 item 1: never a silent blank; the camera options.
+TEST(SimCli, BlankFramesAreExplained) {
+    write_file(scratch() + "/side.obj", "v 0 -1 -1\nv 0 1 -1\nv 0 1 1\nv 0 -1 1\nf 1 2 3 4\n");
+    const result edge = run("render --mesh side.obj --yaw 0 --pitch 0 --size 32x32 -o side.png");
+    EXPECT_EQ(edge.code, 0) << edge.err;
+    EXPECT_NE(edge.err.find("blank"), std::string::npos) << edge.err;
+    EXPECT_NE(edge.err.find("edge-on"), std::string::npos) << edge.err;
+    const result shown = run("render --mesh side.obj --size 32x32 -o side.png");  // the three-quarter default
+    EXPECT_EQ(shown.code, 0) << shown.err;
+    EXPECT_EQ(shown.err.find("blank"), std::string::npos) << shown.err;
+    // A Y-up ground plane turned about x is seen; --cull auto lights its back too.
+    write_file(scratch() + "/ground.obj", "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 4 3 2\n");
+    const result spin = run("animate --mesh ground.obj --axis x --frames 4 --size 24x24 -o ground");
+    EXPECT_EQ(spin.code, 0) << spin.err;
+    EXPECT_EQ(spin.err.find("blank"), std::string::npos) << spin.err;
+    const result cam = run("render --scene cube --yaw 30 --pitch -20 --roll 10 --distance 4 --fov 30 --size 24x24 -o c.png");
+    EXPECT_EQ(cam.code, 0) << cam.err;
+}
+
+// Issue 13 item 4: the 18-bit panel gets 6 bits per channel.
+TEST(SimCli, Rgb666RendersAndTheIli9488GlassHasSixBits) {
+    EXPECT_EQ(run("render --scene sphere --format rgb666 --size 32x32 -o s666.png").code, 0);
+    const result r = run("panel --panel ili9488 --scene sphere -o g666.png");
+    ASSERT_EQ(r.code, 0) << r.err;
+    q3d::sim::image_rgb img;
+    std::string err;
+    ASSERT_TRUE(read_png(scratch() + "/g666.png", img, err)) << err;
+    bool six_bit_red = false;  // RGB565's red has 5 bits: its expanded values have the low 3 bits = top 3
+    for (const q3d::rgb8& p : img.pixels) six_bit_red |= (p.r >> 2 & 1) != (p.r >> 7 & 1);
+    EXPECT_TRUE(six_bit_red);
 }
 
 } // namespace

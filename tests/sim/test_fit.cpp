@@ -68,11 +68,13 @@ TEST(SimFit, HugeAndTinyModelsKeepTheirShape) {
     std::string err;
     ASSERT_TRUE(fit_mesh(quad(0, 0, 1e9), "big", out, w, err)) << err;
     EXPECT_EQ(out.scale, q3d::q16_16::max());
-    EXPECT_EQ(w.size(), 1u);
+    EXPECT_TRUE(w.empty());  // the render ignores the scale; meshc warns with scale_note
+    EXPECT_NE(out.scale_note.find("saturates"), std::string::npos);
     w.clear();
     ASSERT_TRUE(fit_mesh(quad(0, 0, 1e-9), "small", out, w, err)) << err;
     EXPECT_EQ(out.positions[3], 16384);
-    EXPECT_EQ(w.size(), 1u);
+    EXPECT_TRUE(w.empty());
+    EXPECT_NE(out.scale_note.find("below q16_16's step"), std::string::npos);
 }
 
 TEST(SimFit, AllVerticesAtOnePointIsAnError) {

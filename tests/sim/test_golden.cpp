@@ -82,11 +82,11 @@ TEST(SimGolden, DefaultScenesRenderBitExact) {
         std::uint64_t h = 0;
         if (c.opt.view == view_mode::overdraw) {
             image_gray g;
-            if (!render_overdraw(mesh, c.opt, g, err)) GTEST_SKIP() << "render_overdraw() not available: " << err;
+            ASSERT_TRUE(render_overdraw(mesh, c.opt, g, err)) << c.name << ": " << err;
             h = hash(g);
         } else {
             image_rgb img;
-            if (!render(mesh, c.opt, img, err)) GTEST_SKIP() << "render() not available: " << err;
+            ASSERT_TRUE(render(mesh, c.opt, img, err)) << c.name << ": " << err;
             h = hash(img);
         }
         char text[17];

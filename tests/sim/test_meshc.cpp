@@ -63,7 +63,7 @@ TEST(SimMeshc, FlashMeshRendersIdentically) {
           std::tuple{"bunny", bunny_in_simulator(), from_flash(q3d::test_firmware::bunny())}}) {
         image_rgb a, b;
         std::string err;
-        if (!render(sim, opt, a, err)) GTEST_SKIP() << "render() not available: " << err;
+        ASSERT_TRUE(render(sim, opt, a, err)) << name << ": " << err;
         ASSERT_TRUE(render(flash, opt, b, err)) << err;
         EXPECT_EQ(hash(a), hash(b)) << name;
     }

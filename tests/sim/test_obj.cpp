@@ -1,5 +1,5 @@
 // tests/sim/test_obj.cpp - the OBJ loader: every statement form, real exporters' quirks, and every
-// malformed form (bad indices, text in numbers, empty, UTF-16, non-UTF-8) with FILE:LINE messages.
+// malformed form (bad indices, text in numbers, empty, UTF-16) with FILE:LINE messages.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -262,14 +262,12 @@ TEST(SimObjErrors, EmptyAndFacelessFiles) {
     EXPECT_NE(error_of(square, 0).find("no faces (4 vertices"), std::string::npos);
 }
 
-TEST(SimObjErrors, Utf16AndNonUtf8Text) {
+// Non-UTF-8 bytes in names and comments are accepted: tests/sim/test_loader_details.cpp.
+TEST(SimObjErrors, Utf16Text) {
     EXPECT_NE(error_of(std::string("\xFF\xFEv\0 \0", 6), 1).find("UTF-16"), std::string::npos);
     EXPECT_NE(error_of(std::string("\xFE\xFF\0v\0 ", 6), 1).find("UTF-16"), std::string::npos);
     EXPECT_NE(error_of(std::string("v\0 \0" "0\0", 6), 1).find("NUL byte"), std::string::npos);
-    EXPECT_NE(error_of("v 0 0 0\n# caf\xE9\n", 2).find("not UTF-8 (byte 0xE9)"), std::string::npos);
-    error_of("v 0 0 0\n\xC0\xAF\n", 2);        // overlong encoding
-    error_of("v 0 0 0\n\xED\xA0\x80\n", 2);    // UTF-16 surrogate in UTF-8
-    error_of("v 0 0 0\n\xE2\x82\n", 2);        // truncated sequence
+    error_of("v 0 0 0\nv 0 \xC0\xAF 0\n", 2);  // stray bytes in a number field stay an error
 }
 
 TEST(SimObjErrors, ThroughTheFullLoaderToo) {

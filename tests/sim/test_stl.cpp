@@ -142,7 +142,7 @@ TEST(SimStlErrors, AbsurdCountIsRefusedBeforeAllocating) {
 }
 
 TEST(SimStlErrors, ZeroTrianglesAndTooShort) {
-    EXPECT_NE(error_of(binary_stl({}), "t.stl: ").find("no triangles"), std::string::npos);
+    EXPECT_NE(error_of(binary_stl({}), "t.stl: ").find("no triangles"), std::string::npos);  // count 0, no data
     EXPECT_NE(error_of("garbage", "t.stl: ").find("too short"), std::string::npos);
 }
 
@@ -172,7 +172,7 @@ TEST(SimStlErrors, BrokenAsciiStructure) {
     error_of("solid x\nendsolid x\n", "t.stl: ");
 }
 
-TEST(SimStlErrors, EmptyUtf16AndNonUtf8) {
+TEST(SimStlErrors, EmptyAndUtf16) {
     EXPECT_NE(error_of("", "t.stl: ").find("empty"), std::string::npos);
     EXPECT_NE(error_of(" \n\n", "t.stl: ").find("empty"), std::string::npos);
     std::string utf16 = "\xFF\xFE";
@@ -181,9 +181,7 @@ TEST(SimStlErrors, EmptyUtf16AndNonUtf8) {
         utf16.push_back('\0');
     }
     EXPECT_NE(error_of(utf16, "t.stl:1: ").find("UTF-16"), std::string::npos);
-    std::string latin1 = ascii_triangle;
-    latin1.replace(latin1.find("one"), 3, "Teil\xE4");
-    EXPECT_NE(error_of(latin1, "t.stl:1: ").find("not UTF-8"), std::string::npos);
+    // A Latin-1 solid name loads (tests/sim/test_loader_details.cpp).
 }
 
 TEST(SimStlLoad, FitsAndComputesNormals) {

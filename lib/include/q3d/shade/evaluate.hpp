@@ -96,6 +96,12 @@ template <unsigned Features, int MaxLights, class Spec>
     rgb_intensity acc{lt.ambient[0], lt.ambient[1], lt.ambient[2]};
     vec3_n v = normal_default;  // towards the viewer: +z at infinity
     if constexpr (local_viewer) v = detail::unit_of(-p[0], -p[1], -p[2]);
+    if constexpr ((Features & feature_two_sided) != 0) {
+        const std::int16_t sign = dot_raw32(n, v) < 0 ? -1 : 1;  // seen from the back: light the back
+        n = {q2_14::from_raw(static_cast<std::int16_t>(n.x.raw() * sign)),
+             q2_14::from_raw(static_cast<std::int16_t>(n.y.raw() * sign)),
+             q2_14::from_raw(static_cast<std::int16_t>(n.z.raw() * sign))};
+    }
     for (int i = 0; i < lt.dir_count; ++i) {
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;
@@ -105,9 +111,13 @@ template <unsigned Features, int MaxLights, class Spec>
         detail::add_light<specular>(acc, t, n, t.l, h, spec);
     }
     if constexpr ((Features & feature_point_lights) != 0) {
+        // |t.p| <= 2^30 (setup), but a vertex far from the eye saturates p at +-(2^31 - 1), where
+        // t.p - p would overflow: then both are halved (no UB; the direction is all unit_of keeps).
+        const int far = ((abs_u32(p[0]) | abs_u32(p[1]) | abs_u32(p[2])) >> 30) != 0 ? 1 : 0;
         for (int i = 0; i < lt.point_count; ++i) {
             const light_term& t = lt.point[i];
-            const vec3_n l = detail::unit_of(t.p[0] - p[0], t.p[1] - p[1], t.p[2] - p[2]);
+            const vec3_n l = detail::unit_of((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
+                                             (t.p[2] >> far) - (p[2] >> far));
             vec3_n h{};
             if constexpr (specular)
                 h = detail::unit_of(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),

@@ -53,6 +53,7 @@ struct light_set {
     int count = 0;
     rgb8 ambient{255, 255, 255};  // ambient light colour (scaled by material.ambient)
     viewer_kind viewer = viewer_kind::infinite;
+    bool two_sided = false;  // light a face seen from its back as its front (feature_two_sided)
 
     // Appends a light; false (and nothing changes) when the set is full.
     constexpr bool add(const light& l) {
@@ -68,6 +69,11 @@ inline constexpr unsigned feature_specular = 1u;      // a non-zero specular pro
 inline constexpr unsigned feature_point_lights = 2u;  // point lights: L (and H) per evaluated point
 inline constexpr unsigned feature_local_viewer = 4u;  // a local viewer: V (and H) per evaluated point
 inline constexpr unsigned all_features = 7u;
+// Two-sided lighting (for open meshes drawn without culling): where the normal points away from the
+// viewer (N.V < 0) it is negated before lighting, so the back of a surface is lit like its front. Not
+// in all_features (the lighting-model bits with_features dispatches): a caller adds it to F itself.
+// Off, it costs nothing; on, one dot product and a select per evaluated point.
+inline constexpr unsigned feature_two_sided = 8u;
 
 // Whether kernels of these features need the view-space position as a varying.
 [[nodiscard]] constexpr bool needs_position(unsigned features) {

@@ -124,7 +124,7 @@ template <int MaxLights>
         }
     }
     r.features = (any_specular ? feature_specular : 0u) | (r.point_count > 0 ? feature_point_lights : 0u) |
-                 (r.local_viewer ? feature_local_viewer : 0u);
+                 (r.local_viewer ? feature_local_viewer : 0u) | (ls.two_sided ? feature_two_sided : 0u);
     out = r;
     return status::ok;
 }
