@@ -1,14 +1,14 @@
 // host_sim/render/draw_modes.hpp - one frame of a scene_setup in a shading mode, through lib/.
 //
-// draw_mode() picks the kernel once per draw (shade::with_features on the scene's needs) and calls the
+// draw_mode() picks the kernel once per draw (with_scene_features on the scene's needs) and calls the
 // mode's shade::draw_* with the caller's caches; the tradeoff timer and render() both use it, so the
 // time measured is the time of exactly what render() draws.
 #pragma once
 #include <vector>
 
 #include "q3d/shade/draw.hpp"
-#include "q3d/shade/select.hpp"
 #include "render/render.hpp"
+#include "render/scene_features.hpp"
 #include "render/scene_setup.hpp"
 
 namespace q3d::sim {
@@ -38,11 +38,11 @@ struct mode_params {
 mode_params mode_params_of(const render_options& o);
 scene_params scene_params_of(const render_options& o);
 
-template <unsigned TwoSided, class Target, class Depth>
-status draw_mode_sided(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target,
-                       Depth* depth, vertex_caches& vc) {
-    return shade::with_features(s.lt.features, [&](auto f) -> status {
-        constexpr unsigned F = decltype(f)::value | TwoSided;
+template <class Target, class Depth>
+status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
+                 vertex_caches& vc) {
+    return with_scene_features(s.lt.features, [&](auto f) -> status {
+        constexpr unsigned F = decltype(f)::value;
         constexpr int NV = shade::smooth_varyings<F>;
         switch (mp.mode) {
         case shading_mode::flat:
@@ -59,15 +59,6 @@ status draw_mode_sided(const scene_setup& s, const draw_config& cfg, const mode_
         }
         return status::bad_argument;
     });
-}
-
-// with_features dispatches the lighting-model bits; the two-sided bit is added here (light.hpp).
-template <class Target, class Depth>
-status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
-                 vertex_caches& vc) {
-    if ((s.lt.features & shade::feature_two_sided) != 0)
-        return draw_mode_sided<shade::feature_two_sided>(s, cfg, mp, target, depth, vc);
-    return draw_mode_sided<0u>(s, cfg, mp, target, depth, vc);
 }
 
 } // namespace q3d::sim

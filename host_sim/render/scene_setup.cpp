@@ -36,20 +36,17 @@ bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s
         err = "bad frame size";
         return false;
     }
-    mat4 model{}, view{}, proj{};
     q16_16 light_z = q(-8, 5);  // view space: 1.5 units in front of the model centre
     if (p.camera.framed) {
-        framed_view fv;
-        if (!frame_mesh(hm, p.camera, p.turn, p.turn_axis, p.width, p.height, fv, err)) return false;
-        s.mesh.scale = q16_16::one();  // the framing works on the q2_14 positions: units do not matter
-        model = fv.model;
-        view = fv.view;
-        proj = fv.proj;
+        framed_view fv;  // lib/'s fit: reads the q2_14 positions only, so units do not matter
+        if (!frame_view(s.mesh, p.camera, p.turn, p.turn_axis, p.width, p.height, fv, err)) return false;
+        s.st = shade::rigid_shade_transform(fv.xf, 12);
         light_z = q16_16::from_raw(static_cast<std::int32_t>((1.5 - fv.eye_distance) * 65536.0));
-    } else if (!fixed_camera(s.mesh, p, model, view, proj, err)) {
-        return false;
+    } else {
+        mat4 model{}, view{}, proj{};
+        if (!fixed_camera(s.mesh, p, model, view, proj, err)) return false;
+        s.st = shade::rigid_shade_transform(make_transform(s.mesh, model, view, proj), 12);
     }
-    s.st = shade::rigid_shade_transform(make_transform(s.mesh, model, view, proj), 12);
 
     shade::light dir{};
     dir.kind = shade::light_kind::directional;
