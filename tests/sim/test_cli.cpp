@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -279,9 +280,22 @@ TEST(SimCli, Rgb666RendersAndTheIli9488GlassHasSixBits) {
     q3d::sim::image_rgb img;
     std::string err;
     ASSERT_TRUE(read_png(scratch() + "/g666.png", img, err)) << err;
-    bool six_bit_red = false;  // RGB565's red has 5 bits: its expanded values have the low 3 bits = top 3
+    bool six_bit_red = false;  // RGB565's red has 5 bits: its expanded values have bit 2 = bit 7
     for (const q3d::rgb8& p : img.pixels) six_bit_red |= (p.r >> 2 & 1) != (p.r >> 7 & 1);
     EXPECT_TRUE(six_bit_red);
+    // Against an RGB888 render of the same frame: RGB666's quantisation only (<= 3 LSB; RGB565 gave 7).
+    ASSERT_EQ(run("render --scene sphere --size " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                  " -o g888.png").code, 0);
+    q3d::sim::image_rgb ref;
+    ASSERT_TRUE(read_png(scratch() + "/g888.png", ref, err)) << err;
+    ASSERT_EQ(ref.pixels.size(), img.pixels.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const int a = (&img.pixels[i].r)[c], b = (&ref.pixels[i].r)[c];
+            worst = std::max(worst, a > b ? a - b : b - a);
+        }
+    EXPECT_LE(worst, 3);
 }
 
 } // namespace

@@ -125,7 +125,7 @@ TEST(SimFraming, TwoSidedLightingLightsTheBackLikeTheFront) {
 }
 
 TEST(SimFraming, ClosedMeshes) {
-    for (const char* name : {"cube", "sphere", "torus"}) {
+    for (const char* name : {"cube", "sphere", "torus", "bunny"}) {
         host_mesh m;
         std::string err;
         ASSERT_TRUE(make_scene_mesh(name, 1, m, err)) << err;
