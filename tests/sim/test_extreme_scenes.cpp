@@ -68,6 +68,31 @@ bool randomize(scene_setup& s, std::mt19937& rng, bool local_viewer) {
                status::ok;
 }
 
+// The case of issue 13 item 3: eye (3000, 0, 5000), a sphere of radius 3000, gouraud with a point
+// light; view_position saturates the far vertices to -(2^31 - 1) (UBSan: 1572864 - -2147483647).
+TEST(ExtremeScenes, FarVertexOppositeAPointLight) {
+    host_mesh sphere;
+    std::string err;
+    ASSERT_TRUE(make_scene_mesh("sphere", 1, sphere, err)) << err;
+    scene_params p;
+    p.width = p.height = 48;
+    scene_setup s;
+    ASSERT_TRUE(make_scene_setup(sphere, p, s, err)) << err;
+    mat4 view{}, proj{};
+    ASSERT_EQ(look_at({qd(3000), qd(0), qd(5000)}, {qd(0), qd(0), qd(0)}, {qd(0), qd(1), qd(0)}, view), status::ok);
+    ASSERT_EQ(perspective(degrees(40), qd(1), qd(0.5), qd(10), proj), status::ok);
+    s.st = shade::rigid_shade_transform(make_transform(s.mesh, scale_matrix(qd(3000)), view, proj), 12);
+    ASSERT_EQ(shade::prepare(s.lights, s.mat, s.st.position_frac_bits, s.lt), status::ok);
+    vertex_caches vc(s.mesh.vertex_count);
+    mode_params mp;
+    mp.mode = shading_mode::gouraud;
+    std::vector<rgb888> px(48 * 48);
+    std::vector<std::uint16_t> z(px.size(), 0xFFFF);
+    framebuffer<rgb888> fb(px.data(), 48, 48);
+    depth_buffer depth(z.data(), 48, 48);
+    EXPECT_EQ(draw_mode(s, s.cfg, mp, fb, &depth, vc), status::ok);
+}
+
 TEST(ExtremeScenes, EveryModeDrawsWithoutUndefinedBehaviour) {
     std::mt19937 rng(q3d_test::seed("ExtremeScenes"));
     host_mesh sphere;
