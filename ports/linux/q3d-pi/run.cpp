@@ -235,7 +235,7 @@ int run(const options& o) {
             ok = false;
         } else {
             ok = cfg.bytes_per_pixel() == 2 ? run_frames<rgb565_be>(o, drv, bus, *w, src, t, err)
-                                            : run_frames<rgb565>(o, drv, bus, *w, src, t, err);
+                                            : run_frames<rgb666>(o, drv, bus, *w, src, t, err);  // 18-bit: its own format
         }
         if (ok) ok = save_glass(o, *w, err);
         shut_down(drv);
