@@ -153,8 +153,10 @@ TEST(DivisorU31, BoundaryDivisors) {
         const divisor_u31 dv(a);
         for (std::int32_t n : edges32) {
             bad += divisor_mismatches(dv, n);
-            for (std::int32_t m : {n - static_cast<std::int32_t>(a), n + static_cast<std::int32_t>(a)})
-                if ((m < 0) == (n < 0)) bad += divisor_mismatches(dv, m);
+            // n -+ a in 64 bits: only the neighbours that are int32 values of n's sign.
+            for (std::int64_t m : {std::int64_t(n) - std::int64_t(a), std::int64_t(n) + std::int64_t(a)})
+                if (m >= INT32_MIN && m <= INT32_MAX && (m < 0) == (n < 0))
+                    bad += divisor_mismatches(dv, static_cast<std::int32_t>(m));
         }
         for (std::uint32_t r : {0u, 1u, a / 2u, a / 2u + 1u, a - 1u})
             if (r < a)
