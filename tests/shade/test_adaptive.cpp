@@ -340,6 +340,28 @@ void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v
     }
 }
 
+// The triangle v drawn by the adaptive shader at `budget` (LSB << 8) and by phong into 64x64 frames:
+// the largest channel difference; `whole` says whether adaptive drew it whole (level (a)).
+int adaptive_vs_phong(const random_scene& sc, const screen_vertex<6> v[3], const raster_config& rc,
+                      std::uint32_t budget, bool& whole) {
+    frame64 fa, fp;
+    adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
+    clip_vertex<6> cv[3]{};
+    for (int j = 0; j < 3; ++j)
+        for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
+    EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
+    EXPECT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
+    phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+    EXPECT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
+    int err = 0;
+    for (std::size_t i = 0; i < fa.px.size(); ++i) {
+        const rgb888 a = fa.px[i], b = fp.px[i];
+        err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+    }
+    whole = ad.whole_triangle();
+    return err;
+}
+
 } // namespace
 
 TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
@@ -356,26 +378,14 @@ TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
                 screen_vertex<6> v[3]{};
                 random_screen_triangle(rng, sc, v);
                 for (std::uint32_t budget : {128u, 256u, 1024u, 4096u}) {
-                    frame64 fa, fp;
-                    adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
-                    clip_vertex<6> cv[3]{};
-                    for (int j = 0; j < 3; ++j)
-                        for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
-                    EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
-                    ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
-                    phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
-                    ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
-                    int err = 0;
-                    for (std::size_t i = 0; i < fa.px.size(); ++i) {
-                        const rgb888 a = fa.px[i], b = fp.px[i];
-                        err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-                    }
+                    bool drawn_whole = false;
+                    const int err = adaptive_vs_phong(sc, v, rc, budget, drawn_whole);
                     const int excess = err - (static_cast<int>(budget / 256) + 1);
                     worst = std::max(worst, excess);
                     ++triangles;
-                    whole += ad.whole_triangle();
+                    whole += drawn_whole;
                     EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
-                                         << " whole " << ad.whole_triangle();
+                                         << " whole " << drawn_whole;
                 }
             }
         }
@@ -404,20 +414,8 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlack) {
                 const std::int32_t* nv[3] = {v[0].v, v[1].v, v[2].v};
                 const std::uint64_t predicted = whole_triangle_error(sc.lt, true, eval_noise{3, 3, table_error15(n, sc.spec.bits())}, nv);
                 if (predicted == UINT64_MAX) continue;
-                frame64 fa, fp;
-                adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, 0xFFFFFFFFu, 8);
-                clip_vertex<6> cv[3]{};
-                for (int j = 0; j < 3; ++j)
-                    for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
-                EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
-                ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
-                phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
-                ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
-                int err = 0;
-                for (std::size_t i = 0; i < fa.px.size(); ++i) {
-                    const rgb888 a = fa.px[i], b = fp.px[i];
-                    err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-                }
+                bool drawn_whole = false;
+                const int err = adaptive_vs_phong(sc, v, rc, 0xFFFFFFFFu, drawn_whole);
                 if (err < 2) continue;  // within rounding: no ratio
                 // observed (8-bit) includes up to 1 LSB of rounding: compare the bound with err - 1.
                 const double ratio = double(predicted) / 256.0 / double(err - 1);
