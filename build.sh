@@ -11,6 +11,8 @@
 #   ./build.sh pi [q3d-pi options]      build q3d-pi (Raspberry Pi SPI panels) and run it (docs/raspberry-pi.md)
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
 #   ./build.sh m0-bench                 Cortex-M0/M4F instructions per frame under qemu -> build/m0-bench/ (bench/m0)
+#   ./build.sh m0-profile MODE [SCENE] [CPU] [BUDGET_Q8]
+#                                       one m0-bench frame's instructions per function (bench/m0/profile.sh)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 here=$(pwd)
@@ -118,6 +120,11 @@ fuzz)
 m0-bench)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
     bash "$root/bench/m0/run.sh" "$root"
+    ;;
+m0-profile)
+    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    [ -f "$root/build/m0-bench/meshes/m0_bunny.hpp" ] || bash "$root/bench/m0/run.sh" "$root"
+    bash "$root/bench/m0/profile.sh" "$root" "$@"
     ;;
 *)
     sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'

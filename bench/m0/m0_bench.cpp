@@ -145,6 +145,10 @@ bool run_row(const row& r) {
 // M0_BENCH_TRADE_ROWS (combined k = 1..6, adaptive 0.5 .. 8 LSB), then bands at the standard settings
 // (combined k = 3, adaptive 1 and 4 LSB).
 bool run_mode(int s, mode m) {
+#if defined(M0_BENCH_PROFILE_ROW)
+    // One full-frame row only (bench/m0/profile.sh): the scene's standard settings.
+    return run_row({s, m, 3, M0_BENCH_PROFILE_ROW, 0});
+#endif
 #if defined(M0_BENCH_TRADE_ROWS)
     const int ks[] = {1, 2, 3, 4, 5, 6};
     const std::uint32_t budgets[] = {128, 256, 512, 1024, 2048};
@@ -180,6 +184,9 @@ int main() {
     line().text("memory,").text(vertex_memory_kind).end();
     bool ok = true;
     for (int s = 0; s < 3; ++s) {
+#if defined(M0_BENCH_PROFILE_SCENE)
+        if (s != M0_BENCH_PROFILE_SCENE) continue;
+#endif
         if (make_scene(*scene_meshes[s], scene) != q3d::status::ok) {
             line().text("error,").text(scene_names[s]).text(",setup,scene").end();
             return 1;
