@@ -196,3 +196,49 @@ TEST(DivisorU31, ProductFromHalves) {
     for (int i = 0; i < 1000000; ++i) check(static_cast<std::uint32_t>(rng()), static_cast<std::uint32_t>(rng() >> 17));
     EXPECT_EQ(bad, 0) << "seed " << seed;
 }
+
+// The 64/32 long division in base 2^16 against the 64-bit division: boundary divisors and dividends,
+// then a seeded sweep (hi < d always: the quotient fits 32 bits).
+TEST(DivisorU31, NormalizedLongDivision) {
+    int bad = 0;
+    auto check = [&](std::uint32_t hi, std::uint32_t lo, std::uint32_t d) {
+        const std::uint64_t n = (std::uint64_t(hi) << 32) | lo;
+        bad += detail::div_64_32_normalized(hi, lo, d) != static_cast<std::uint32_t>(n / d);
+    };
+    const std::uint32_t ds[] = {0x80000000u, 0x80000001u, 0x8000FFFFu, 0x80010000u, 0xFFFF0000u, 0xFFFF7FFFu,
+                                0xFFFFFFFEu, 0xFFFFFFFFu, 0xC0000000u, 0xDEADBEEFu};
+    const std::uint32_t words[] = {0u, 1u, 0xFFFFu, 0x10000u, 0x7FFFFFFFu, 0x80000000u, 0xFFFEFFFFu, 0xFFFFFFFFu};
+    for (std::uint32_t d : ds) {
+        for (std::uint32_t lo : words) {
+            for (std::uint32_t hi : {0u, 1u, d / 2u, d - 2u, d - 1u}) check(hi, lo, d);
+            for (std::uint32_t hi : words)
+                if (hi < d) check(hi, lo, d);
+        }
+    }
+    const std::uint64_t seed = q3d_test::sweep_seed("DivisorU31.NormalizedLongDivision");
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 2000000; ++i) {
+        const std::uint32_t d = static_cast<std::uint32_t>(rng()) | 0x80000000u;
+        const std::uint32_t hi = static_cast<std::uint32_t>(rng() % d), lo = static_cast<std::uint32_t>(rng());
+        check(hi, lo, d);
+    }
+    EXPECT_EQ(bad, 0) << "seed " << seed;
+}
+
+// divisor_u31's multiplier by the long division: every divisor below 2^22, every power of two and its
+// neighbours, the top of the range, against the 64-bit formula.
+TEST(DivisorU31, ReciprocalEveryDivisorBelow2To22) {
+    int bad = 0;
+    auto check = [&](std::uint32_t a) {
+        const int b = 32 - clz32(a);
+        const std::uint32_t v = static_cast<std::uint32_t>(((std::uint64_t(1) << (31 + b)) - 1) / a);
+        const int s = 32 - b;
+        bad += detail::div_64_32_normalized(0x7FFFFFFFu, 0xFFFFFFFFu << s, a << s) != v;
+        bad += detail::reciprocal_u31(a, b) != v;
+    };
+    for (std::uint32_t a = 1; a < (1u << 22); ++a) check(a);
+    for (int p = 22; p < 31; ++p)
+        for (std::uint32_t a : {(1u << p) - 1u, 1u << p, (1u << p) + 1u}) check(a);
+    for (std::uint32_t a = 0x7FFFFFFFu - 4096u; a <= 0x7FFFFFFFu; ++a) check(a);
+    EXPECT_EQ(bad, 0);
+}

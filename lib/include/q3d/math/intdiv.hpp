@@ -21,7 +21,8 @@
 // to one division). Set-up only: none of this runs per pixel.
 //
 // divisor_u31: division by one divisor a (1 <= a < 2^31) used many times, without dividing. Built
-// once (one 64/32 division: v = floor((2^(31+b) - 1) / a), b = bit length of a, v in [2^31, 2^32));
+// once (v = floor((2^(31+b) - 1) / a), b = bit length of a, v in [2^31, 2^32): one 64/32 division on
+// 64-bit CPUs, two 32-bit ones elsewhere, div_64_32_normalized);
 // then each quotient is one 32x32->64 product and a 32-bit remainder check:
 //   floor_divmod(n)   floor(n / a) and n - floor * a in [0, a), any int32 n;
 //   half_up_frac(r,k) floor(r * 2^k / a + 1/2) for 0 <= r < a, 1 <= k <= 24 (in [0, 2^k]): the rounded
@@ -88,13 +89,13 @@ struct u64_words {
     std::uint32_t hi, lo;
 };
 // From four 16x16->32 products (tested against the 64-bit product on every host).
-[[nodiscard]] constexpr u64_words mul_32x32_halves(std::uint32_t x, std::uint32_t y) {
+[[nodiscard, gnu::always_inline]] constexpr inline u64_words mul_32x32_halves(std::uint32_t x, std::uint32_t y) {
     const std::uint32_t xl = x & 0xFFFFu, xh = x >> 16, yl = y & 0xFFFFu, yh = y >> 16;
     const std::uint32_t lh = xl * yh, hl = xh * yl;
     const std::uint32_t mid = ((xl * yl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);  // < 3 * 2^16
     return {xh * yh + (lh >> 16) + (hl >> 16) + (mid >> 16), x * y};
 }
-[[nodiscard]] constexpr u64_words mul_32x32(std::uint32_t x, std::uint32_t y) {
+[[nodiscard, gnu::always_inline]] constexpr inline u64_words mul_32x32(std::uint32_t x, std::uint32_t y) {
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
     return mul_32x32_halves(x, y);  // Thumb-1: no long multiply
 #else
@@ -106,6 +107,41 @@ struct u64_words {
 // A uint32 bit pattern as int32 (two's complement), without the implementation-defined conversion.
 [[nodiscard]] constexpr std::int32_t bits_as_int32(std::uint32_t u) {
     return (u & 0x80000000u) ? -static_cast<std::int32_t>(~u) - 1 : static_cast<std::int32_t>(u);
+}
+
+// floor((hi * 2^32 + lo) / d) for a normalised divisor d in [2^31, 2^32) and hi < d (the quotient fits
+// 32 bits), from 32-bit operations: two quotient digits of 16 bits, each estimated from d's top half by
+// a 32/16 division and corrected down (at most twice) against d's low half - long division in base
+// 2^16 with a normalised divisor (Knuth's algorithm D). Exact; tests/math/test_intdiv.cpp compares it
+// with the 64-bit division. Two 32-bit divisions instead of one 64-bit one, where that is a call.
+[[nodiscard]] constexpr std::uint32_t div_64_32_normalized(std::uint32_t hi, std::uint32_t lo, std::uint32_t d) {
+    const std::uint32_t dh = d >> 16, dl = d & 0xFFFFu;
+    // One digit of (top * 2^16 + next16) / d, top < d; `top` becomes the remainder.
+    const auto digit = [dh, dl, d](std::uint32_t& top, std::uint32_t next16) {
+        std::uint32_t q = top / dh, r = top - q * dh;
+        while (q > 0xFFFFu || q * dl > ((r << 16) | next16)) {
+            --q;
+            r += dh;
+            if (r > 0xFFFFu) break;  // q * dl < 2^32 <= (r << 16): no further correction
+        }
+        top = ((top << 16) | next16) - q * d;  // modulo 2^32: the true remainder lies in [0, d)
+        return q;
+    };
+    std::uint32_t top = hi;
+    const std::uint32_t q1 = digit(top, lo >> 16);
+    const std::uint32_t q0 = digit(top, lo & 0xFFFFu);
+    return (q1 << 16) | q0;
+}
+
+// floor((2^(31+b) - 1) / a), b the bit length of a (1 <= a < 2^31): divisor_u31's multiplier, in
+// [2^31, 2^32). Scaled by 2^(32-b) the divisor is normalised and the numerator is 2^63 - 2^(32-b).
+[[nodiscard]] constexpr std::uint32_t reciprocal_u31(std::uint32_t a, int b) {
+#if defined(__x86_64__) || defined(__aarch64__) || defined(_M_X64) || defined(_M_ARM64)
+    return static_cast<std::uint32_t>(((std::uint64_t(1) << (31 + b)) - 1) / a);  // one instruction here
+#else
+    const int s = 32 - b;  // 1..31
+    return div_64_32_normalized(0x7FFFFFFFu, 0xFFFFFFFFu << s, a << s);
+#endif
 }
 
 template <class T>
@@ -142,12 +178,13 @@ template <class T, detail::if_int32<T> = 0>
 class divisor_u31 {
 public:
     explicit constexpr divisor_u31(std::uint32_t a)
-        : a_(a), b_(32 - clz32(a)), v_(static_cast<std::uint32_t>(((std::uint64_t(1) << (31 + b_)) - 1) / a)) {}
+        : a_(a), b_(32 - clz32(a)), v_(detail::reciprocal_u31(a, b_)) {}
 
     [[nodiscard]] constexpr std::uint32_t value() const { return a_; }
 
     // floor(n / a) and its remainder in [0, a), for every int32 n.
-    [[nodiscard]] constexpr detail::floor_qr<std::int32_t> floor_divmod(std::int32_t n) const {
+    // Both are inlined: they run 6 times per plane of every triangle, and the call costs a fifth.
+    [[nodiscard, gnu::always_inline]] constexpr detail::floor_qr<std::int32_t> floor_divmod(std::int32_t n) const {
         const std::uint32_t u = n < 0 ? 0u - static_cast<std::uint32_t>(n) : static_cast<std::uint32_t>(n);  // <= 2^31
         std::uint32_t q = detail::mul_32x32(u, v_).hi >> (b_ - 1);  // (u * v) >> (31 + b): q or q - 1
         std::uint32_t r = u - q * a_;                                                       // [0, 2a)
@@ -161,7 +198,7 @@ public:
     }
 
     // floor(r * 2^k / a + 1/2) for 0 <= r < a, 1 <= k <= 24.
-    [[nodiscard]] constexpr std::uint32_t half_up_frac(std::uint32_t r, int k) const {
+    [[nodiscard, gnu::always_inline]] constexpr std::uint32_t half_up_frac(std::uint32_t r, int k) const {
         // t = floor(r * 2^(k+1) / a); the rounded value is floor((t + 1) / 2).
         const detail::u64_words p = detail::mul_32x32(r, v_);
         const int sh = 30 + b_ - k;  // 7..60

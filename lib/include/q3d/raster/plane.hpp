@@ -29,11 +29,13 @@
 
 namespace q3d::detail {
 
+// No default member initialisers: a triangle's planes are written once by their set-up, never zeroed
+// first (that was a memset per triangle on the Cortex-M0); `plane p{}` still gives zeros.
 struct plane {
-    std::uint32_t base = 0;    // value at the reference pixel centre, 16 fraction bits (modular)
-    std::uint32_t step_x = 0;  // per pixel, 16 fraction bits (modular)
-    std::uint32_t step_y = 0;
-    std::int32_t rx = 0, ry = 0;
+    std::uint32_t base;    // value at the reference pixel centre, 16 fraction bits (modular)
+    std::uint32_t step_x;  // per pixel, 16 fraction bits (modular)
+    std::uint32_t step_y;
+    std::int32_t rx, ry;
 
     // Value at the centre of pixel (x, y): per span, 32-bit modular arithmetic only.
     [[nodiscard]] constexpr std::uint32_t at(std::int32_t x, std::int32_t y) const {

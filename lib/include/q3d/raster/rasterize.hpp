@@ -50,9 +50,10 @@ struct has_begin_triangle<S, V, std::void_t<decltype(std::declval<S&>().begin_tr
 
 namespace detail {
 
+// lim = max_vertex_raw(sub_bits) < 2^31: 32-bit compares.
 template <int NV>
-[[nodiscard]] constexpr bool vertex_ok(const screen_vertex<NV>& v, std::int64_t lim) {
-    if (abs64(v.x) > lim || abs64(v.y) > lim) return false;
+[[nodiscard]] constexpr bool vertex_ok(const screen_vertex<NV>& v, std::int32_t lim) {
+    if (v.x < -lim || v.x > lim || v.y < -lim || v.y > lim) return false;
     for (int i = 0; i < NV; ++i)
         if (v.v[i] < -32767 || v.v[i] > 32767) return false;
     return true;
@@ -97,11 +98,14 @@ struct triangle_planes {
 }
 
 // Narrow: setup_fits32 holds, so plane32.hpp's reciprocal set-up is exact (used where it is the cheaper).
+// Not constexpr: `t` is not zeroed first (every plane the shader reads is written below).
 template <int NV, bool Depth, bool Narrow>
-[[nodiscard]] constexpr triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
+[[nodiscard]] inline triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
                                                                  const screen_vertex<NV>& c, std::int32_t area2,
                                                                  int sub_bits, std::int32_t ex, std::int32_t ey) {
-    triangle_planes<NV, Depth> t{};
+    triangle_planes<NV, Depth> t;
+    if constexpr (!Depth) t.z = plane{};  // unused, but never copied indeterminate
+    if constexpr (NV == 0) t.v[0] = plane{};
     if constexpr (Narrow && reciprocal_planes) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
@@ -195,7 +199,7 @@ template <int NV, class SpanFn>
                                         const screen_vertex<NV>& c, const raster_config& cfg, SpanFn&& fn) {
     const int n = cfg.sub_bits;
     if (!valid_sub_bits(n)) return status::bad_argument;
-    const std::int64_t lim = max_vertex_raw(n);
+    const std::int32_t lim = max_vertex_raw(n);
     if (!detail::vertex_ok(a, lim) || !detail::vertex_ok(b, lim) || !detail::vertex_ok(c, lim))
         return status::bad_argument;
 

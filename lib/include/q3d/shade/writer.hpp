@@ -33,8 +33,9 @@ public:
         if constexpr (has_depth<Depth>) row_ = d->row(s.y);
         else (void)d;
     }
-    // Test-and-set at pixel x, then step to the next pixel.
-    constexpr bool pass(int x) {
+    // Test-and-set at pixel x, then step to the next pixel. Always inlined: a call per pixel costs
+    // more than the test (-Os on the Cortex-M0 otherwise makes it a function).
+    [[gnu::always_inline]] constexpr bool pass(int x) {
         if constexpr (has_depth<Depth>) {
             const std::uint16_t zz = static_cast<std::uint16_t>(z_ >> 16);
             z_ += dz_;
@@ -61,7 +62,7 @@ public:
     run_writer(const run_writer&) = delete;
     run_writer& operator=(const run_writer&) = delete;
 
-    constexpr void put(int x, pixel_type p) { row_[x] = p; }
+    [[gnu::always_inline]] constexpr void put(int x, pixel_type p) { row_[x] = p; }
     constexpr void flush() {}
 
 private:
