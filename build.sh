@@ -123,7 +123,7 @@ m0-bench)
     ;;
 m0-profile)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
-    [ -f "$root/build/m0-bench/meshes/m0_bunny.hpp" ] || bash "$root/bench/m0/run.sh" "$root"
+    [ -f "$root/build/m0-bench/meshes/m0_icosphere.hpp" ] || bash "$root/bench/m0/run.sh" "$root"
     bash "$root/bench/m0/profile.sh" "$root" "$@"
     ;;
 *)

@@ -4,10 +4,11 @@
 #                        mode's kernel is linked, so its code size is the mode's
 #   m0bench_all          all five modes chosen at run time (the size table), features fixed
 #   m0bench_all_features all five modes and all 8 feature sets chosen at run time (shade::with_features)
-# Q3D_M0_BENCH_MESHES: the folder holding m0_bunny.hpp, m0_teapot.hpp, m0_sphere.hpp (q3d-sim meshc).
+# Q3D_M0_BENCH_MESHES: the folder holding m0_bunny.hpp, m0_teapot.hpp, m0_sphere.hpp, m0_icosphere.hpp
+# (q3d-sim meshc).
 set(Q3D_M0_BENCH_MESHES "" CACHE PATH "folder with the meshc headers m0_bunny/teapot/sphere.hpp")
-if(NOT EXISTS "${Q3D_M0_BENCH_MESHES}/m0_bunny.hpp")
-  message(FATAL_ERROR "Q3D_M0_BENCH_MESHES='${Q3D_M0_BENCH_MESHES}' has no m0_bunny.hpp (bench/m0/run.sh makes them)")
+if(NOT EXISTS "${Q3D_M0_BENCH_MESHES}/m0_icosphere.hpp")
+  message(FATAL_ERROR "Q3D_M0_BENCH_MESHES='${Q3D_M0_BENCH_MESHES}' has no m0_icosphere.hpp (bench/m0/run.sh makes them)")
 endif()
 set(Q3D_M0_BENCH_DEFINES "" CACHE STRING "extra compile definitions of the programs (profile.sh: one row)")
 option(Q3D_M0_BENCH_TRADE_ROWS "also the full-frame trade rows (combined k 1..6, adaptive 0.5..8 LSB)" ON)

@@ -17,6 +17,7 @@
 #include "counter.hpp"
 #include "crc32.hpp"
 #include "m0_bunny.hpp"
+#include "m0_icosphere.hpp"
 #include "m0_sphere.hpp"
 #include "m0_teapot.hpp"
 #include "q3d/band.hpp"
@@ -31,8 +32,10 @@ namespace m0bench {
 namespace {
 
 constexpr int pixel_count = frame_width * frame_height;
-constexpr const char* scene_names[] = {"bunny", "teapot", "sphere"};
-constexpr const q3d::mesh* scene_meshes[] = {&m0_bunny, &m0_teapot, &m0_sphere};
+// The three standard scenes and the 80-face icosphere (large triangles, issue 10's last scene).
+constexpr const char* scene_names[] = {"bunny", "teapot", "sphere", "icosphere"};
+constexpr const q3d::mesh* scene_meshes[] = {&m0_bunny, &m0_teapot, &m0_sphere, &m0_icosphere};
+constexpr int scene_count = 4;
 constexpr int band_choices[] = {0, 8, 16};
 constexpr std::uint32_t max_of(std::uint32_t a, std::uint32_t b) { return a > b ? a : b; }
 constexpr std::uint32_t max_vertices = max_of(m0_bunny.vertex_count, max_of(m0_teapot.vertex_count, m0_sphere.vertex_count));
@@ -183,7 +186,7 @@ int main() {
     line().text("static,").num(static_ram_besides_frame()).end();
     line().text("memory,").text(vertex_memory_kind).end();
     bool ok = true;
-    for (int s = 0; s < 3; ++s) {
+    for (int s = 0; s < scene_count; ++s) {
 #if defined(M0_BENCH_PROFILE_SCENE)
         if (s != M0_BENCH_PROFILE_SCENE) continue;
 #endif

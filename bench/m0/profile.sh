@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # profile.sh ROOT MODE [SCENE] [CPU] [BUDGET_Q8]: where a Cortex-M frame's instructions go, per function
 # (./build.sh m0-profile MODE ...). The m0-bench program of MODE (flat gouraud phong combined
-# adaptive), built to draw one full-frame row of SCENE (bunny teapot sphere; combined k = 3, adaptive
+# adaptive), built to draw one full-frame row of SCENE (bunny teapot sphere icosphere; combined k = 3, adaptive
 # at BUDGET_Q8 / 256 LSB, default 256), runs under qemu-system-arm with the translation and execution
 # logs on (-d in_asm,exec,nochain); every executed block adds its instruction count to its function.
 # qemu 7.2 has no TCG plugins, so this is the instruction-exact profile it allows. The counts are the
@@ -14,11 +14,11 @@ out="$root/build/m0-profile"
 meshes="$root/build/m0-bench/meshes"
 case $mode in flat) m=0 ;; gouraud) m=1 ;; phong) m=2 ;; combined) m=3 ;; adaptive) m=4 ;;
     *) echo "m0-profile: mode '$mode': one of flat gouraud phong combined adaptive" >&2; exit 2 ;; esac
-case $scene in bunny) s=0 ;; teapot) s=1 ;; sphere) s=2 ;;
-    *) echo "m0-profile: scene '$scene': one of bunny teapot sphere" >&2; exit 2 ;; esac
+case $scene in bunny) s=0 ;; teapot) s=1 ;; sphere) s=2 ;; icosphere) s=3 ;;
+    *) echo "m0-profile: scene '$scene': one of bunny teapot sphere icosphere" >&2; exit 2 ;; esac
 case $cpu in cortex-m0) board=mps2-an385 ;; cortex-m4f) board=mps2-an386 ;;
     *) echo "m0-profile: cpu '$cpu': cortex-m0 or cortex-m4f" >&2; exit 2 ;; esac
-[ -f "$meshes/m0_bunny.hpp" ] || { echo "m0-profile: no meshes in $meshes: run ./build.sh m0-bench first" >&2; exit 1; }
+[ -f "$meshes/m0_icosphere.hpp" ] || { echo "m0-profile: no meshes in $meshes: run ./build.sh m0-bench first" >&2; exit 1; }
 command -v c++filt >/dev/null || { echo "m0-profile: c++filt (binutils) is missing" >&2; exit 1; }
 
 dir="$out/$cpu-$scene-$budget"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # run.sh ROOT: the Cortex-M benchmark (./build.sh m0-bench).
-#  1. meshes: q3d-sim meshc (the dev build's q3d-sim) writes the bunny, teapot and sphere headers;
+#  1. meshes: q3d-sim meshc (the dev build's q3d-sim) writes the bunny, teapot, sphere and icosphere headers;
 #  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os);
 #  3. runs each program under qemu-system-arm -icount shift=0 (mps2-an385 for the ARMv6-M code,
 #     mps2-an386 for the M4F) and natively on the host;
@@ -23,7 +23,7 @@ mkdir -p "$out/meshes"
 cmake --preset dev -S "$root" >/dev/null
 cmake --build "$root/build/dev" -j "$jobs" --target q3d-sim
 sim="$root/build/dev/host_sim/q3d-sim"
-for s in bunny teapot sphere; do
+for s in bunny teapot sphere icosphere; do
     h="$out/meshes/m0_$s.hpp"
     if [ ! -f "$h" ] || [ "$sim" -nt "$h" ]; then "$sim" meshc --scene "$s" --name "m0_$s" -o "$h"; fi
 done

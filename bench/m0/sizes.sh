@@ -23,7 +23,7 @@ harness_bytes() {
 nm_rows() {
     arm-none-eabi-nm -S -C --defined-only "$1" | awk '$3 ~ /^[TtWwRrVv]$/ {
         name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
-        if (name !~ /^m0_(bunny|teapot|sphere)/) printf "%s\t%d\n", name, ("0x" $2) + 0 }'
+        if (name !~ /^m0_(bunny|teapot|sphere|icosphere)/) printf "%s\t%d\n", name, ("0x" $2) + 0 }'
 }
 
 # program, what it links, target in KiB (0: none)

@@ -1,5 +1,9 @@
-// host_sim/scenes/procedural.cpp - sphere, torus and cube (y up, the model's front toward +z).
+// host_sim/scenes/procedural.cpp - sphere, torus, cube and icosphere (y up, the model's front toward +z).
 #include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "q3d/meshes/icosphere.hpp"
 
 #include "scenes/scene_builders.hpp"
 #include "scenes/surface.hpp"
@@ -59,6 +63,22 @@ raw_mesh build_cube() {
     const double pitch = std::atan(1 / std::sqrt(2.0));
     for (raw_vec3& p : m.positions) turn(p, pi / 4, pitch);
     for (raw_vec3& n : m.normals) turn(n, pi / 4, pitch);
+    return m;
+}
+
+raw_mesh build_icosphere(int frequency) {
+    // lib's generator (meshes/icosphere.hpp: counter-clockwise from outside, unit normals), in units.
+    const std::uint32_t nv = meshes::icosphere_vertex_count(frequency), nt = meshes::icosphere_triangle_count(frequency);
+    std::vector<std::int16_t> pos(3 * nv), nrm(3 * nv);
+    std::vector<std::uint16_t> idx(3 * nt);
+    mesh lm{};
+    raw_mesh m;
+    if (meshes::make_icosphere(frequency, pos.data(), nrm.data(), idx.data(), nv, nt, lm) != status::ok) return m;
+    for (std::uint32_t i = 0; i < nv; ++i) {
+        m.positions.push_back({pos[3 * i] / 16384.0, pos[3 * i + 1] / 16384.0, pos[3 * i + 2] / 16384.0});
+        m.normals.push_back({nrm[3 * i] / 16384.0, nrm[3 * i + 1] / 16384.0, nrm[3 * i + 2] / 16384.0});
+    }
+    m.triangles.assign(idx.begin(), idx.end());
     return m;
 }
 

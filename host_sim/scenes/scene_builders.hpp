@@ -10,6 +10,8 @@ namespace q3d::sim {
 raw_mesh build_sphere();
 raw_mesh build_torus();
 raw_mesh build_cube();
+// The geodesic sphere of meshes/icosphere.hpp: 20 * frequency^2 triangles (frequency 2: 80 faces).
+raw_mesh build_icosphere(int frequency);
 // Newell's teapot, `segments` x `segments` quads per patch, y up, spout toward +x.
 raw_mesh build_teapot(int segments);
 // The watertightness fan, already in q2_14 (it must reach past [-1, 1], so it is not fitted).

@@ -14,6 +14,8 @@ namespace {
 
 // Patch subdivision of the teapot: 8 x 8 quads per patch, 32 patches -> about 4000 triangles.
 constexpr int teapot_segments = 8;
+// The icosphere scene: 80 faces, large triangles (where the segment method pays most).
+constexpr int icosphere_frequency = 2;
 
 bool fitted(const raw_mesh& raw, const std::string& name, host_mesh& out, std::string& err) {
     std::vector<std::string> warnings;  // the built-in geometry loses nothing worth a warning
@@ -23,7 +25,7 @@ bool fitted(const raw_mesh& raw, const std::string& name, host_mesh& out, std::s
 } // namespace
 
 const std::vector<std::string>& scene_names() {
-    static const std::vector<std::string> names = {"teapot", "sphere", "torus", "cube", "bunny", "fan"};
+    static const std::vector<std::string> names = {"teapot", "sphere", "torus", "cube", "bunny", "fan", "icosphere"};
     return names;
 }
 
@@ -31,6 +33,7 @@ bool make_scene_mesh(const std::string& name, std::uint32_t seed, host_mesh& out
     if (name == "sphere") return fitted(build_sphere(), name, out, err);
     if (name == "torus") return fitted(build_torus(), name, out, err);
     if (name == "cube") return fitted(build_cube(), name, out, err);
+    if (name == "icosphere") return fitted(build_icosphere(icosphere_frequency), name, out, err);
     if (name == "teapot") return fitted(build_teapot(teapot_segments), name, out, err);
     if (name == "fan") {
         out = build_fan(seed);

@@ -8,13 +8,18 @@
 #include <vector>
 
 #include "q3d/shade/all.hpp"
+#include "q3d_seed.hpp"
 
 namespace shade_test {
 
-// The sweep seed: Q3D_SEED when set, else a fixed default; printed so a failure can be replayed.
+// The sweep seed, by the suite's rule (tests/support/q3d_seed.hpp): Q3D_SEED replays, Q3D_FRESH_SEEDS=1
+// draws a fresh one (CI's fresh-seed step); otherwise these sweeps' own pinned default. Printed.
 inline std::uint32_t seed(const char* what) {
     const char* env = std::getenv("Q3D_SEED");
-    const std::uint32_t s = env ? static_cast<std::uint32_t>(std::strtoul(env, nullptr, 0)) : 20261214u;
+    const char* fresh = std::getenv("Q3D_FRESH_SEEDS");
+    const bool chosen = (env != nullptr && *env != '\0') || (fresh != nullptr && *fresh != '\0' && *fresh != '0');
+    if (chosen) return q3d_test::seed(what);
+    const std::uint32_t s = 20261214u;
     std::printf("%s: seed %u (replay with Q3D_SEED=%u)\n", what, s, s);
     return s;
 }

@@ -82,7 +82,7 @@ void expect_valid(const host_mesh& m, const std::string& name) {
 }
 
 TEST(SimScenes, NamesInHelpOrder) {
-    EXPECT_EQ(scene_names(), (std::vector<std::string>{"teapot", "sphere", "torus", "cube", "bunny", "fan"}));
+    EXPECT_EQ(scene_names(), (std::vector<std::string>{"teapot", "sphere", "torus", "cube", "bunny", "fan", "icosphere"}));
     host_mesh m;
     std::string err;
     EXPECT_FALSE(make_scene_mesh("dodecahedron", 1, m, err));
@@ -91,7 +91,7 @@ TEST(SimScenes, NamesInHelpOrder) {
 
 TEST(SimScenes, ClosedScenesAreWatertightAndFaceOutward) {
     // Volumes in fitted units: the unit sphere; the cube, stood on a corner, has edge 2/sqrt(3).
-    const std::pair<const char*, double> closed[] = {{"sphere", 4.18879}, {"torus", 0}, {"cube", 1.53960}, {"bunny", 0}};
+    const std::pair<const char*, double> closed[] = {{"sphere", 4.18879}, {"torus", 0}, {"cube", 1.53960}, {"bunny", 0}, {"icosphere", 0}};
     for (const auto& [name, volume] : closed) {
         const host_mesh m = scene(name);
         expect_valid(m, name);
