@@ -4,6 +4,7 @@
 #   q3d_shade_kernels    span kernels: k = 0 == phong, drift on the longest span, short spans, depth
 #   q3d_shade_adaptive   the error bound: choose_k and the measured error of the k it picks
 #   q3d_shade_scenes     the issue's targets on sphere, torus, teapot, bunny vs the double reference
+#   q3d_shade_scene_slack the level (a) bound's slack per triangle of those scenes (issue 10)
 # Random sweeps print their seed; Q3D_SEED=N replays one.
 foreach(what lighting kernels adaptive)
   q3d_test(q3d_shade_${what} test_${what}.cpp)
@@ -12,6 +13,9 @@ endforeach()
 if(TARGET q3d_host)
   q3d_test(q3d_shade_scenes test_scenes.cpp)
   target_link_libraries(q3d_shade_scenes PRIVATE q3d_host)
+  q3d_test(q3d_shade_scene_slack test_adaptive_scene_slack.cpp)
+  target_link_libraries(q3d_shade_scene_slack PRIVATE q3d_host)
+  q3d_warnings(q3d_shade_scene_slack)
 endif()
 
 # A program that draws with gouraud only; its symbols must hold no Phong code (per-pixel
