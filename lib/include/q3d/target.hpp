@@ -108,9 +108,18 @@ public:
         Format* d = this->row(y) + x;
         for (int i = 0; i < n; ++i) d[i] = src[i];
     }
+    // Four pixels a turn: clears and flat spans are whole rows, and the loop's compare and branch cost
+    // more than a store on a Cortex-M0.
     constexpr void fill_span(int x, int y, int n, Format c) {
         Format* d = this->row(y) + x;
-        for (int i = 0; i < n; ++i) d[i] = c;
+        Format* const end = d + n;
+        for (; end - d >= 4; d += 4) {
+            d[0] = c;
+            d[1] = c;
+            d[2] = c;
+            d[3] = c;
+        }
+        for (; d != end; ++d) *d = c;
     }
 };
 
