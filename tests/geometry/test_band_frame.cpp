@@ -166,3 +166,69 @@ TEST(GeometryBandFrame, SplitDotProductIsExact) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(GeometryBandFrame, SplitViewOutcodeEqualsThePlaneOutcode) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.SplitViewOutcode");
+    std::mt19937_64 rng(seed);
+    // The largest checked viewports of each sub_bits, off-centre ones and the bench's.
+    const viewport vps[] = {{0, 0, 240, 240}, {3, -5, 240, 160}, {0, 0, 8192, 8192}, {-4096, 0, 8192, 1},
+                            {0, 0, 2048, 2048}, {100, 200, 1, 1}};
+    for (const viewport& vp : vps)
+        for (int sub = 4; sub <= 8; ++sub) {
+            guard_band g{};
+            if (make_guard_band(sub, vp, g) != status::ok) continue;
+            ASSERT_TRUE(geo::plane_pair_fits32(vp.width, g.kx) && geo::plane_pair_fits32(vp.height, g.ky));
+            const clip_planes planes = view_volume_planes(vp, g);
+            const auto any = [&]() {
+                const int shift = static_cast<int>(rng() % 32);
+                return q16_16::from_raw(static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2ull << shift)) -
+                                                                  (std::int64_t(1) << shift)));
+            };
+            for (int i = 0; i < 50000; ++i) {
+                vec4_16 v{any(), any(), any(), any()};
+                if (i % 4 == 0) v.x = q16_16::from_raw(static_cast<std::int32_t>(-std::int64_t(g.kx) * v.w.raw() / vp.width));
+                ASSERT_EQ(view_outcode_split(vp, g, v), outcode(planes, v)) << "seed " << seed;
+            }
+            for (const std::int32_t a : {INT32_MIN, INT32_MIN + 1, -65536, -1, 0, 1, 65535, INT32_MAX})
+                for (const std::int32_t b : {INT32_MIN, -65537, -1, 0, 1, 65536, INT32_MAX}) {
+                    const vec4_16 v{q16_16::from_raw(a), q16_16::from_raw(b), q16_16::from_raw(a), q16_16::from_raw(b)};
+                    const vec4_16 u{q16_16::from_raw(b), q16_16::from_raw(a), q16_16::from_raw(b), q16_16::from_raw(a)};
+                    ASSERT_EQ(view_outcode_split(vp, g, v), outcode(planes, v)) << a << " " << b;
+                    ASSERT_EQ(view_outcode_split(vp, g, u), outcode(planes, u)) << a << " " << b;
+                }
+        }
+}
+
+TEST(GeometryBandFrame, AreaSignIsTheSignOfTheWideArea) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.AreaSign");
+    std::mt19937_64 rng(seed);
+    const auto wide_sign = [](std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by, std::int32_t cx,
+                              std::int32_t cy) {
+        const std::int64_t a = (std::int64_t(bx) - ax) * (std::int64_t(cy) - ay) - (std::int64_t(by) - ay) * (std::int64_t(cx) - ax);
+        return a < 0 ? -1 : (a > 0 ? 1 : 0);
+    };
+    const std::int32_t lim = max_vertex_raw(4);
+    // The edges of the 32-bit range: differences of -2^15, 2^15 - 1 and just outside.
+    const std::int32_t d[] = {-32769, -32768, -32767, -1, 0, 1, 32766, 32767, 32768};
+    for (const std::int32_t ux : d)
+        for (const std::int32_t uy : d)
+            for (const std::int32_t vx : d)
+                for (const std::int32_t vy : d)
+                    ASSERT_EQ(geo::area2_sign(5, -7, 5 + ux, -7 + uy, 5 + vx, -7 + vy),
+                              wide_sign(5, -7, 5 + ux, -7 + uy, 5 + vx, -7 + vy));
+    for (int i = 0; i < 1000000; ++i) {
+        const std::int32_t span = std::int32_t(1) << (1 + rng() % 18);
+        const auto r = [&] { return static_cast<std::int32_t>(rng() % (2u * static_cast<std::uint32_t>(span) + 1)) - span; };
+        const std::int32_t ax = r(), ay = r();
+        const auto near = [&](std::int32_t base) {
+            const std::int64_t v = std::int64_t(base) + r();
+            return static_cast<std::int32_t>(v < -lim ? -lim : (v > lim ? lim : v));
+        };
+        const std::int32_t bx = near(ax), by = near(ay), cx = (i % 8 == 0) ? bx : near(ax), cy = (i % 8 == 0) ? by : near(ay);
+        ASSERT_EQ(geo::area2_sign(ax, ay, bx, by, cx, cy), wide_sign(ax, ay, bx, by, cx, cy)) << "seed " << seed;
+    }
+}
+
+} // namespace

@@ -48,4 +48,58 @@ TEST(GeometryVertexNormal, UnitNormalWithinOneLsb) {
     EXPECT_EQ(zero.z.raw(), normal_default.z.raw());
 }
 
+// unit_normal's arithmetic in 64 bits (its form before the 32-bit split): the reference it must equal.
+vec3_n unit_normal_wide(const std::int64_t in[3]) {
+    int bits = 0;
+    for (int i = 0; i < 3; ++i) bits = geo::bit_length(in[i]) > bits ? geo::bit_length(in[i]) : bits;
+    if (bits == 0) return normal_default;
+    std::int64_t c[3]{};
+    std::uint64_t len2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        c[i] = bits > 30 ? in[i] >> (bits - 30) : in[i] * (std::int64_t(1) << (30 - bits));
+        len2 += static_cast<std::uint64_t>(c[i] * c[i]);
+    }
+    const scaled_u16 r = rsqrt32(static_cast<std::uint32_t>(len2 >> 30));
+    const int sh = r.shift + 1;
+    std::int16_t out[3]{};
+    for (int i = 0; i < 3; ++i) {
+        const std::int64_t v = (c[i] * std::int64_t(r.m) + (std::int64_t(1) << (sh - 1))) >> sh;
+        out[i] = static_cast<std::int16_t>(v < -16384 ? -16384 : (v > 16384 ? 16384 : v));
+    }
+    return {q2_14::from_raw(out[0]), q2_14::from_raw(out[1]), q2_14::from_raw(out[2])};
+}
+
+TEST(GeometryVertexNormal, UnitNormalEqualsTheWideForm) {
+    const std::uint32_t seed = geo_test::seed("GeometryVertexNormal.UnitNormalWide");
+    std::mt19937_64 rng(seed);
+    const auto same = [](const std::int64_t v[3]) {
+        const vec3_n a = shade::unit_normal(v[0], v[1], v[2]), b = unit_normal_wide(v);
+        ASSERT_EQ(a.x.raw(), b.x.raw()) << v[0] << " " << v[1] << " " << v[2];
+        ASSERT_EQ(a.y.raw(), b.y.raw()) << v[0] << " " << v[1] << " " << v[2];
+        ASSERT_EQ(a.z.raw(), b.z.raw()) << v[0] << " " << v[1] << " " << v[2];
+    };
+    const std::int64_t big = (std::int64_t(1) << 62) - 1;
+    const std::int64_t edges[] = {-big, -(std::int64_t(1) << 49), -(std::int64_t(1) << 30), -(1 << 29), -65536, -1, 0,
+                                  1, 2, 3, 65535, (1 << 29) - 1, 1 << 29, (std::int64_t(1) << 30) - 1,
+                                  std::int64_t(1) << 30, std::int64_t(1) << 32, (std::int64_t(1) << 49) + 1, big};
+    for (const std::int64_t a : edges)
+        for (const std::int64_t b : edges)
+            for (const std::int64_t c : {std::int64_t(0), std::int64_t(1), std::int64_t(-7), a}) {
+                const std::int64_t v[3] = {a, b, c};
+                same(v);
+            }
+    for (int i = 0; i < 1000000; ++i) {
+        const int shift = 1 + static_cast<int>(rng() % 61);
+        const std::int64_t lim = std::int64_t(1) << shift;
+        auto r = [&] { return static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(2 * lim)) - lim; };
+        const std::int64_t v[3] = {r(), r(), r() >> (rng() % 64)};
+        same(v);
+        if (HasFatalFailure()) {
+            std::printf("seed %u\n", seed);
+            return;
+        }
+    }
+}
+
 } // namespace
+

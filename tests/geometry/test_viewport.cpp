@@ -108,3 +108,38 @@ TEST(GeometryViewport, ClampsToTheRasterizerLimit) {
     EXPECT_EQ(s.x, max_vertex_raw(4));
     EXPECT_EQ(s.y, max_vertex_raw(4));
 }
+
+TEST(GeometryViewport, ThirtyTwoBitProjectionIsTheWideOne) {
+    const std::uint32_t seed = geo_test::seed("GeometryViewport.Projection32");
+    std::mt19937_64 rng(seed);
+    const viewport vps[] = {{0, 0, 240, 240}, {3, -5, 240, 160}, {0, 0, 8192, 8192}, {-20, 30, 1, 1}, {0, 0, 2048, 2048}};
+    for (const viewport& vp : vps)
+        for (int sub = 4; sub <= 8; ++sub) {
+            guard_band g{};
+            if (make_guard_band(sub, vp, g) != status::ok) continue;
+            const projection32 pc = make_projection32(vp, sub);
+            const auto check = [&](const vec4_16& p) {
+                screen_position a{}, b{};
+                const bool ok_a = project_position(p, pc, a), ok_b = project_position(p, vp, sub, b);
+                ASSERT_EQ(ok_a, ok_b);
+                ASSERT_EQ(a.x, b.x) << p.x.raw() << " " << p.w.raw() << " sub " << sub << " seed " << seed;
+                ASSERT_EQ(a.y, b.y) << p.y.raw() << " " << p.w.raw() << " sub " << sub << " seed " << seed;
+                ASSERT_EQ(a.z, b.z) << p.z.raw() << " " << p.w.raw();
+            };
+            // W at the 32-bit limits, W +- X at the per-draw limits and one beyond.
+            for (const std::int32_t w : {1, 2, 3, 65536, (1 << 30) - 1, 1 << 30, INT32_MAX, 0, -1})
+                for (const std::int64_t a : {std::int64_t(0), std::int64_t(1), std::int64_t(-1), std::int64_t(pc.limit_x),
+                                             std::int64_t(pc.limit_x) + 1, -std::int64_t(pc.limit_x), -std::int64_t(pc.limit_x) - 1,
+                                             std::int64_t(pc.limit_y), std::int64_t(pc.limit_y) + 1, std::int64_t(w)}) {
+                    const std::int64_t x = a - w, y = w - a;
+                    if (x < INT32_MIN || x > INT32_MAX || y < INT32_MIN || y > INT32_MAX) continue;
+                    check({q16_16::from_raw(static_cast<std::int32_t>(x)), q16_16::from_raw(static_cast<std::int32_t>(y)),
+                           q16_16::from_raw(w / 2), q16_16::from_raw(w)});
+                }
+            for (int i = 0; i < 100000; ++i) {
+                const std::int32_t w = static_cast<std::int32_t>(rng() >> (33 + rng() % 31));
+                const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (32 + rng() % 32)); };
+                check({q16_16::from_raw(r()), q16_16::from_raw(r()), q16_16::from_raw(r()), q16_16::from_raw(w)});
+            }
+        }
+}

@@ -67,3 +67,89 @@ TEST(GeometryWide, SplitDepthRatioIsTheRoundedDivision) {
         check(static_cast<std::int32_t>(rng() % (std::uint64_t(w) + 1)), w);
     }
 }
+
+namespace {
+
+// The rounded, saturated row of transform_point in 64 bits: the reference of dot_32x16_q14_split.
+std::int32_t row_q14_wide(const std::int32_t a[3], const std::int16_t b[3], std::int32_t t) {
+    const std::int64_t s = std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2] +
+                           std::int64_t(t) * 16384;
+    return geo::sat32(detail::shr_round(s, 14));
+}
+
+const std::int32_t edges32[] = {INT32_MIN, INT32_MIN + 1, -(1 << 30), -65537, -65536, -65535, -16385, -16384, -8193,
+                                -8192, -1, 0, 1, 8191, 8192, 16383, 16384, 65535, 65536, 1 << 30, INT32_MAX - 1, INT32_MAX};
+const std::int16_t edges16[] = {INT16_MIN, INT16_MIN + 1, -16384, -8192, -1, 0, 1, 8192, 16384, INT16_MAX};
+
+} // namespace
+
+TEST(GeometryWide, SplitRoundedRowIsTheWideRow) {
+    const std::uint32_t seed = geo_test::seed("GeometryWide.SplitRoundedRow");
+    std::mt19937_64 rng(seed);
+    for (const std::int32_t a : edges32)
+        for (const std::int16_t b : edges16)
+            for (const std::int32_t t : {INT32_MIN, -1, 0, 1, 8192, INT32_MAX}) {
+                const std::int32_t row[3] = {a, a, a}, row1[3] = {a, 0, -a};
+                const std::int16_t p[3] = {b, b, b};
+                ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << a << " " << b << " " << t;
+                ASSERT_EQ(geo::dot_32x16_q14_split(row1, p, t), row_q14_wide(row1, p, t)) << a << " " << b << " " << t;
+            }
+    for (int i = 0; i < 1000000; ++i) {
+        // Random magnitudes (so that saturation, ties and small values all occur).
+        const auto r32 = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (rng() % 40)); };
+        const std::int32_t row[3] = {r32(), r32(), r32()};
+        const std::int16_t p[3] = {static_cast<std::int16_t>(rng()), static_cast<std::int16_t>(rng()),
+                                   static_cast<std::int16_t>(rng())};
+        const std::int32_t t = r32();
+        ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
+        ASSERT_EQ(geo::dot_32x16_q14(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
+    }
+}
+
+TEST(GeometryWide, ShiftToInt32IsTheWideShift) {
+    const std::uint32_t seed = geo_test::seed("GeometryWide.ShiftToInt32");
+    std::mt19937_64 rng(seed);
+    for (int s = 0; s <= 32; ++s)  // the extremes of each shift: INT32_MIN, INT32_MAX and the bits below
+        for (const std::int64_t v : {std::int64_t(INT32_MIN) * (std::int64_t(1) << s),
+                                     std::int64_t(INT32_MAX) * (std::int64_t(1) << s) + ((std::int64_t(1) << s) - 1),
+                                     std::int64_t(-1), std::int64_t(0), std::int64_t(1) << s, -(std::int64_t(1) << s)}) {
+            if ((v >> s) < INT32_MIN || (v >> s) > INT32_MAX) continue;
+            ASSERT_EQ(geo::shr_to_int32(v, s), static_cast<std::int32_t>(v >> s)) << v << " >> " << s;
+        }
+    for (int i = 0; i < 1000000; ++i) {
+        const int s = static_cast<int>(rng() % 63);
+        const std::int64_t v = static_cast<std::int64_t>(rng()) >> (rng() % 64);
+        if ((v >> s) < INT32_MIN || (v >> s) > INT32_MAX) continue;
+        ASSERT_EQ(geo::shr_to_int32(v, s), static_cast<std::int32_t>(v >> s)) << v << " >> " << s << " seed " << seed;
+    }
+}
+
+TEST(GeometryWide, SplitSquaresAndRoundedProductsAreExact) {
+    const std::uint32_t seed = geo_test::seed("GeometryWide.SplitSquares");
+    std::mt19937_64 rng(seed);
+    const auto squares = [](const std::int32_t c[3]) {
+        return static_cast<std::uint32_t>((std::uint64_t(std::int64_t(c[0]) * c[0]) + std::uint64_t(std::int64_t(c[1]) * c[1]) +
+                                           std::uint64_t(std::int64_t(c[2]) * c[2])) >> 30);
+    };
+    const auto rounded = [](std::int32_t c, std::uint32_t m, int sh) {
+        return static_cast<std::int32_t>((std::int64_t(c) * m + (std::int64_t(1) << (sh - 1))) >> sh);
+    };
+    const std::int32_t lim = (1 << 30) - 1;
+    const std::int32_t cs[] = {-lim, -lim + 1, -(1 << 29), -65537, -65536, -32769, -32768, -1, 0, 1, 32767, 32768,
+                               65535, 65536, 1 << 29, lim - 1, lim};
+    for (const std::int32_t a : cs)
+        for (const std::int32_t b : cs) {
+            const std::int32_t c[3] = {a, b, a};
+            ASSERT_EQ(geo::sum_squares_hi30(c), squares(c)) << a << " " << b;
+            for (const std::uint32_t m : {0u, 1u, 32767u, 32768u, 32769u, 65534u, 65535u})
+                for (int sh = 16; sh <= 32; ++sh) ASSERT_EQ(geo::mul_round_shift_split(a, m, sh), rounded(a, m, sh)) << a << " " << m << " " << sh;
+        }
+    for (int i = 0; i < 1000000; ++i) {
+        const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2ull * lim + 1)) - lim) >> (rng() % 31); };
+        const std::int32_t c[3] = {r(), r(), r()};
+        ASSERT_EQ(geo::sum_squares_hi30(c), squares(c)) << "seed " << seed << " i " << i;
+        const std::uint32_t m = static_cast<std::uint32_t>(rng() % 65536);
+        const int sh = 16 + static_cast<int>(rng() % 17);
+        ASSERT_EQ(geo::mul_round_shift_split(c[0], m, sh), rounded(c[0], m, sh)) << "seed " << seed << " i " << i;
+    }
+}

@@ -67,13 +67,31 @@ struct bin_lists {
     return y >= 0 ? y >> sub_bits : -((-y - 1) >> sub_bits) - 1;
 }
 
-// Whether a triangle of three projected vertices survives the cull of draw_frame_triangle.
+// The sign of triangle_area2 (raster/rasterize.hpp) of three projected positions. Their differences
+// fit int32 (|x|, |y| <= max_vertex_raw < 2^18); when all four lie in [-2^15, 2^15) each product is
+// within [-(2^30 - 2^15), 2^30] and their difference within +-(2^31 - 2^15): exact in int32 (on a
+// Cortex-M0 two MULS instead of two __aeabi_lmul calls; every triangle up to 2048 pixels across at
+// sub_bits 4). Larger ones take the 64-bit products. Exact either way.
+[[nodiscard]] constexpr int area2_sign(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
+                                       std::int32_t cx, std::int32_t cy) {
+    const std::int32_t ux = bx - ax, uy = by - ay, vx = cx - ax, vy = cy - ay;
+    const auto biased = [](std::int32_t v) { return static_cast<std::uint32_t>(v) + 32768u; };
+    if ((biased(ux) | biased(uy) | biased(vx) | biased(vy)) < 65536u) {
+        const std::int32_t a = ux * vy - uy * vx;
+        return a < 0 ? -1 : (a > 0 ? 1 : 0);
+    }
+    const std::int64_t a = std::int64_t(ux) * vy - std::int64_t(uy) * vx;
+    return a < 0 ? -1 : (a > 0 ? 1 : 0);
+}
+
+// Whether a triangle of three projected (code 0) vertices survives the cull of draw_frame_triangle:
+// the sign of its triangle_area2, as draw_polygon decides it.
 template <int NV>
-[[nodiscard]] constexpr bool faces_drawn(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
-                                         const screen_vertex<NV>& c, cull_mode cull, bool& front) {
-    const std::int64_t area = triangle_area2(a, b, c);
-    front = area < 0;
-    return area != 0 && !(cull == cull_mode::back && !front) && !(cull == cull_mode::front && front);
+[[nodiscard]] constexpr bool faces_drawn(const frame_vertex<NV>& a, const frame_vertex<NV>& b,
+                                         const frame_vertex<NV>& c, cull_mode cull, bool& front) {
+    const int sign = area2_sign(a.x, a.y, b.x, b.y, c.x, c.y);
+    front = sign < 0;
+    return sign != 0 && !(cull == cull_mode::back && !front) && !(cull == cull_mode::front && front);
 }
 
 // The rows [first, last] a triangle of three code-0 vertices can cover (conservative).
@@ -102,7 +120,7 @@ void bin_triangles(const mesh& m, const frame_vertex<NV>* fv, cull_mode cull, in
         std::int32_t last = 0xFFFE;
         if (((a.code | b.code | c.code) & code_planes) == 0) {
             bool front = false;
-            if ((a.code | b.code | c.code) != 0 || !faces_drawn(screen_of(a), screen_of(b), screen_of(c), cull, front))
+            if ((a.code | b.code | c.code) != 0 || !faces_drawn(a, b, c, cull, front))
                 continue;
             std::int32_t first = 0;
             triangle_rows(a, b, c, sub_bits, first, last);

@@ -38,6 +38,7 @@ struct vertex_stage {
     viewport vp;
     guard_band guard;
     int sub_bits = 0;
+    projection32 proj;  // make_projection32(vp, sub_bits)
 };
 
 // Outcode and (when inside every plane) projection of one vertex.
@@ -46,7 +47,7 @@ constexpr void finish_vertex(const vertex_stage& vs, frame_vertex<NV>& fv) {
     fv.code = static_cast<std::uint8_t>(view_outcode(vs.vp, vs.guard, fv.clip.pos));
     screen_position p{};
     if (fv.code != 0) return;
-    if (!project_position(fv.clip.pos, vs.vp, vs.sub_bits, p)) fv.code = code_unprojectable;
+    if (!project_position(fv.clip.pos, vs.proj, p)) fv.code = code_unprojectable;
     fv.x = p.x;
     fv.y = p.y;
     fv.z = p.z;

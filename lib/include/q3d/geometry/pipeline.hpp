@@ -138,6 +138,7 @@ struct draw_setup {
     out.vs.sub_bits = cfg.raster.sub_bits;
     s = make_guard_band(cfg.raster.sub_bits, out.vs.vp, out.vs.guard);
     if (s != status::ok) return s;
+    out.vs.proj = make_projection32(out.vs.vp, out.vs.sub_bits);
     out.rc = cfg.raster;
     out.rc.clip = intersect(out.rc.clip, out.vs.vp.bounds());
     out.planes = view_volume_planes(out.vs.vp, out.vs.guard);
@@ -171,14 +172,13 @@ template <int NV, class TriangleFn, class SpanFn>
         return draw_clip_triangle(idx, tri, code, ds, triangle, span);
     }
     if ((a.code | b.code | c.code) != 0) return status::ok;  // a vertex at W = 0: not drawn
-    const screen_vertex<NV> sa = screen_of(a), sb = screen_of(b), sc = screen_of(c);
     bool front = false;
-    if (!faces_drawn(sa, sb, sc, ds.rc.cull, front)) return status::ok;
+    if (!faces_drawn(a, b, c, ds.rc.cull, front)) return status::ok;
     const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};  // the hook's view (copied after the cull)
     if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]), tri)) return status::ok;
     raster_config fan = ds.rc;
     fan.cull = front ? cull_mode::back : cull_mode::front;
-    return rasterize_triangle(sa, sb, sc, fan, span);
+    return rasterize_triangle(screen_of(a), screen_of(b), screen_of(c), fan, span);
 }
 
 } // namespace geo

@@ -14,7 +14,8 @@
 // Measured (tests/geometry/test_transform.cpp, 10^5 seeded random matrices and positions): within
 // 0.5 LSB of the exact product, i.e. correctly rounded.
 // Cost: 12 multiplies of 32x16 -> 64 bits per vertex (per-vertex work; never per pixel); on ARMv6-M
-// each is two 32-bit MULS (wide.hpp's dot_32x16), not a __aeabi_lmul call.
+// each is two 32-bit MULS and the rounding and saturation work on the split sums (wide.hpp's
+// dot_32x16_q14_split), no __aeabi_lmul call and no 64-bit shift.
 #pragma once
 #include <cstdint>
 
@@ -57,14 +58,13 @@ struct draw_transform {
 
 // M * (x, y, z, 1) for a q2_14 position p[0..3); result in q16_16.
 [[nodiscard]] constexpr vec4_16 transform_point(const mat4& m, const std::int16_t* p) {
-    std::int32_t out[4]{};
-    for (int i = 0; i < 4; ++i) {
-        // q16_16 * q2_14 has 30 fraction bits; the translation column is lifted to match.
-        const std::int32_t row[3] = {m.m[i][0].raw(), m.m[i][1].raw(), m.m[i][2].raw()};
-        const std::int64_t s = geo::dot_32x16(row, p) + std::int64_t(m.m[i][3].raw()) * (std::int64_t(1) << 14);
-        out[i] = geo::sat32(detail::shr_round(s, 14));
-    }
-    return {q16_16::from_raw(out[0]), q16_16::from_raw(out[1]), q16_16::from_raw(out[2]), q16_16::from_raw(out[3])};
+    // q16_16 * q2_14 has 30 fraction bits; the translation column is lifted to match. (No zero-filled
+    // array: at -Os a memset call on the M0.)
+    const auto row = [&](int i) {
+        const std::int32_t r[3] = {m.m[i][0].raw(), m.m[i][1].raw(), m.m[i][2].raw()};
+        return q16_16::from_raw(geo::dot_32x16_q14(r, p, m.m[i][3].raw()));
+    };
+    return {row(0), row(1), row(2), row(3)};
 }
 
 // Vertex i of mesh m through M (m.positions must hold it).

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 
+#include "q3d/fixed.hpp"
 #include "q3d/math/bits.hpp"
 #include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
@@ -24,16 +25,35 @@ inline constexpr bool has_long_multiply = true;
 inline constexpr bool has_hardware_divide = true;
 #endif
 
-// a0*b0 + a1*b1 + a2*b2 exactly (|result| < 2^49) from 32-bit products only: each a = hi * 2^16 + lo
-// (hi signed, lo in [0, 2^16)), |hi * b| <= 2^30 and |lo * b| < 2^31 fit int32; the sums are int64
-// (3 * 2^30 overflows int32). The form ARMv6-M uses; tests/geometry/test_wide.cpp checks it on the host.
+// The 32-bit products of a 32x16 dot product: each a = hi * 2^16 + lo (hi signed, lo in [0, 2^16)),
+// so a*b = hi*b * 2^16 + lo*b with |hi * b| <= 2^30 and |lo * b| < 2^31 (both fit int32), and the
+// lo*b parts are split again at bit 14 (lo*b = (lo*b >> 14) * 2^14 + (lo*b & 0x3FFF)) so that their
+// sums fit int32 too: 3 * 2^17 and 3 * 2^14. The dot product is then
+//     2^16 * hi_sum + 2^14 * mid + low   (hi_sum < 3 * 2^30 in 64 bits; mid, low int32).
+struct dot_parts_32x16 {
+    std::int64_t hi_sum;
+    std::int32_t mid, low;
+};
+
+[[nodiscard]] constexpr dot_parts_32x16 dot_32x16_parts(const std::int32_t a[3], const std::int16_t b[3]) {
+    // Written out (no loop, no lambda): at -Os GCC keeps either as calls, and the sums in registers.
+    const std::uint32_t m16 = 0xFFFFu, m14 = 0x3FFFu;
+    const std::int32_t l0 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[0]) & m16) * b[0];
+    const std::int32_t l1 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[1]) & m16) * b[1];
+    const std::int32_t l2 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[2]) & m16) * b[2];
+    const std::uint32_t low = (static_cast<std::uint32_t>(l0) & m14) + (static_cast<std::uint32_t>(l1) & m14) +
+                              (static_cast<std::uint32_t>(l2) & m14);
+    // arithmetic shifts (GCC, Clang; C++20 semantics)
+    const std::int64_t hi = std::int64_t((a[0] >> 16) * b[0]) + (a[1] >> 16) * b[1] + std::int64_t((a[2] >> 16) * b[2]);
+    return {hi, (l0 >> 14) + (l1 >> 14) + (l2 >> 14), static_cast<std::int32_t>(low)};
+}
+
+// a0*b0 + a1*b1 + a2*b2 exactly (|result| < 2^49) from the 32-bit products above: six MULS, three
+// 64-bit additions, no library call. The form ARMv6-M uses; tests/geometry/test_wide.cpp checks it
+// against the 64-bit products on the host (boundary sets and a seeded sweep).
 [[nodiscard]] constexpr std::int64_t dot_32x16_split(const std::int32_t a[3], const std::int16_t b[3]) {
-    std::int64_t hi = 0, lo = 0;
-    for (int i = 0; i < 3; ++i) {
-        hi += std::int64_t((a[i] >> 16) * b[i]);  // arithmetic shift (GCC and Clang; C++20 semantics)
-        lo += std::int64_t(static_cast<std::int32_t>(static_cast<std::uint32_t>(a[i]) & 0xFFFFu) * b[i]);
-    }
-    return hi * 65536 + lo;
+    const dot_parts_32x16 d = dot_32x16_parts(a, b);
+    return (d.hi_sum * 4 + d.mid) * 16384 + d.low;
 }
 
 // The same dot product: the dot product of a q16_16 matrix row with a q2_14 vector, the per-vertex
@@ -46,20 +66,55 @@ inline constexpr bool has_hardware_divide = true;
     }
 }
 
+// Clamp a 64-bit value into int32.
+[[nodiscard]] constexpr std::int32_t sat32(std::int64_t v) {
+    return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
+}
+
+// sat32(floor((dot(a, b) + t * 2^14 + 2^13) / 2^14)): a q16_16 row times a q2_14 position plus the
+// q16_16 translation t, rounded to nearest (ties toward +infinity, detail::shr_round) and saturated -
+// transform_point's row. From the parts: dot + t*2^14 + 2^13 = 2^14 * (4 hi_sum + mid + t) + (low +
+// 2^13), and 0 <= low + 2^13 < 2^13 + 3 * 2^14, so the floor is 4 hi_sum + mid + t + ((low + 2^13) >> 14)
+// exactly (the 64-bit sum holds it; only the saturation looks at the top word). Exact: equal to the
+// 64-bit form for every input (tests/geometry/test_wide.cpp).
+[[nodiscard]] constexpr std::int32_t dot_32x16_q14_split(const std::int32_t a[3], const std::int16_t b[3],
+                                                          std::int32_t t) {
+    const dot_parts_32x16 d = dot_32x16_parts(a, b);
+    return sat32(d.hi_sum * 4 + (std::int64_t(t) + d.mid + ((d.low + 8192) >> 14)));
+}
+
+[[nodiscard]] constexpr std::int32_t dot_32x16_q14(const std::int32_t a[3], const std::int16_t b[3], std::int32_t t) {
+    if constexpr (has_long_multiply) {
+        return sat32(q3d::detail::shr_round(dot_32x16(a, b) + std::int64_t(t) * 16384, 14));
+    } else {
+        return dot_32x16_q14_split(a, b, t);
+    }
+}
+
 // round_half_up_div(z * 65535, w) for 0 <= z <= w, w > 0 (a vertex between the near and far planes)
-// from 32-bit operations only: z * 2^16 = q * w + r by 16 steps of restoring division (r < w < 2^31,
-// so 2r fits uint32), then z * 65535 + w/2 = q * w + (r + w/2 - z), whose last term lies in (-w, 1.5w):
-// one correction of -1, 0 or +1. Exact (tests/geometry/test_wide.cpp against the 64-bit division).
+// from 32-bit operations only: z * 2^16 = q * w + r by two 8-bit digits of 32-bit division when
+// w < 2^24, else 16 steps of restoring division (r < w < 2^31, so 2r fits uint32), then
+// z * 65535 + w/2 = q * w + (r + w/2 - z), whose last term lies in (-w, 1.5w): one correction of -1, 0 or +1. Exact (tests/geometry/test_wide.cpp against the 64-bit division).
 [[nodiscard]] constexpr std::int32_t depth_ratio_split(std::int32_t z, std::int32_t w) {
     if (z >= w) return 65535;
     const std::uint32_t d = static_cast<std::uint32_t>(w);
     std::uint32_t r = static_cast<std::uint32_t>(z), q = 0;
-    for (int i = 0; i < 16; ++i) {
-        r <<= 1;
-        q <<= 1;
-        if (r >= d) {
-            r -= d;
-            q |= 1u;
+    if (d < (1u << 24)) {
+        // Two 8-bit digits by 32-bit division (r < d < 2^24, so r * 2^8 fits uint32): one
+        // __aeabi_uidivmod each instead of 16 loop steps.
+        for (int i = 0; i < 2; ++i) {
+            const std::uint32_t n = r << 8;
+            q = (q << 8) | (n / d);
+            r = n % d;
+        }
+    } else {
+        for (int i = 0; i < 16; ++i) {
+            r <<= 1;
+            q <<= 1;
+            if (r >= d) {
+                r -= d;
+                q |= 1u;
+            }
         }
     }
     const std::int64_t t = std::int64_t(r) + w / 2 - z;
@@ -74,9 +129,45 @@ inline constexpr bool has_hardware_divide = true;
     return hi != 0 ? 64 - clz32(hi) : 32 - clz32(lo);
 }
 
-// Clamp a 64-bit value into int32.
-[[nodiscard]] constexpr std::int32_t sat32(std::int64_t v) {
-    return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
+// v >> s (arithmetic, 0 <= s < 64) for a result known to fit int32, from the two 32-bit words (on
+// ARMv6-M a 64-bit shift by a variable amount is a libgcc call). Exact under that condition.
+[[nodiscard]] constexpr std::int32_t shr_to_int32(std::int64_t v, int s) {
+    const std::uint64_t u = static_cast<std::uint64_t>(v);
+    const std::uint32_t lo = static_cast<std::uint32_t>(u), hi = static_cast<std::uint32_t>(u >> 32);
+    if (s == 0) return q3d::detail::bits_as_int32(lo);
+    if (s < 32) return q3d::detail::bits_as_int32((lo >> s) | (hi << (32 - s)));
+    return q3d::detail::bits_as_int32(hi) >> (s - 32);
+}
+
+// floor((c0^2 + c1^2 + c2^2) / 2^30) for |c| < 2^30 (the result is below 3 * 2^30), from 32-bit
+// products only: u = |c| = uh * 2^15 + ul (uh, ul < 2^15), u^2 = uh^2 * 2^30 + uh*ul * 2^16 + ul^2, so
+// with A = sum uh^2, Y = sum uh*ul, Z = sum ul^2 (each < 3 * 2^30, uint32) the floor is
+// A + floor((Y + floor(Z / 2^16)) / 2^14) (Y is whole, so flooring Z / 2^16 first changes nothing).
+// Nine MULS; exact (tests/geometry/test_wide.cpp against the 64-bit sum).
+[[nodiscard]] constexpr std::uint32_t sum_squares_hi30(const std::int32_t c[3]) {
+    std::uint32_t a = 0, y = 0, z = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::uint32_t u = c[i] < 0 ? 0u - static_cast<std::uint32_t>(c[i]) : static_cast<std::uint32_t>(c[i]);
+        const std::uint32_t uh = u >> 15, ul = u & 0x7FFFu;
+        a += uh * uh;
+        y += uh * ul;
+        z += ul * ul;
+    }
+    return a + ((y + (z >> 16)) >> 14);
+}
+
+// floor((c * m + 2^(sh-1)) / 2^sh) (c * m rounded to nearest at bit sh, ties up) for |c| < 2^30,
+// m < 2^16, 16 <= sh <= 32, from two 32-bit products: c = ch * 2^16 + cl (ch signed, |ch| < 2^14;
+// cl < 2^16), so floor(c*m / 2^16) = A = ch*m + (cl*m >> 16) exactly; with e = sh - 16 the result is
+// A + (bit 15 of cl*m) for e = 0 and floor((A + 2^(e-1)) / 2^e) for e >= 1 (the dropped low 16 bits,
+// below one unit of A, cannot carry into a multiple of 2^e). Exact (tests/geometry/test_wide.cpp).
+[[nodiscard]] constexpr std::int32_t mul_round_shift_split(std::int32_t c, std::uint32_t m, int sh) {
+    const std::int32_t ch = c >> 16;
+    const std::uint32_t lm = (static_cast<std::uint32_t>(c) & 0xFFFFu) * m;
+    const std::int32_t a = ch * static_cast<std::int32_t>(m) + static_cast<std::int32_t>(lm >> 16);
+    const int e = sh - 16;
+    if (e == 0) return a + static_cast<std::int32_t>((lm >> 15) & 1u);
+    return (a + (std::int32_t(1) << (e - 1))) >> e;
 }
 
 // The vector (x, y, z) scaled to length 2^frac_bits, each component rounded to nearest (ties toward

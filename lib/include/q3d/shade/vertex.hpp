@@ -49,29 +49,30 @@ struct shade_transform {
 // the dropped low bits 2^-28), and each component c * m is rounded to nearest once. Error per
 // component against the exact unit vector: bound 0.94 LSB (0.44 from rsqrt32 plus the final 0.5),
 // measured 0.746 LSB (tests/geometry/test_vertex_normal.cpp, 10^6 seeded random vectors); never more
-// than 1 LSB from the correctly rounded value. Three 30x16-bit products, one CLZ, no 64-bit division
-// (normalize()'s bit-by-bit isqrt64 and three 64-bit divisions, 0.5 LSB, cost ~10x as much).
+// than 1 LSB from the correctly rounded value. 32-bit operations only after the scaling (wide.hpp's
+// sum_squares_hi30 and mul_round_shift_split: twelve 16x16 MULS, one CLZ, no 64-bit product, shift
+// or division; the same results as the 64-bit form, tests/geometry/test_vertex_normal.cpp).
+// normalize()'s bit-by-bit isqrt64 and three 64-bit divisions (0.5 LSB) cost ~10x as much.
 // The zero vector gives normal_default.
 [[nodiscard]] inline vec3_n unit_normal(std::int64_t x, std::int64_t y, std::int64_t z) {
     const std::int64_t in[3] = {x, y, z};
-    int bits = 0;
-    for (const std::int64_t c : in) bits = geo::bit_length(c) > bits ? geo::bit_length(c) : bits;
+    // The largest bit length is that of the OR of the magnitudes (one count instead of three).
+    std::uint64_t any = 0;
+    for (const std::int64_t v : in) any |= q3d::detail::magnitude(v);
+    const int bits = geo::bit_length(static_cast<std::int64_t>(any));
     if (bits == 0) return normal_default;
-    std::int32_t c[3]{};
+    std::int32_t c[3];  // (no zero fill: a memset call on the M0)
     for (int i = 0; i < 3; ++i)
-        c[i] = static_cast<std::int32_t>(bits > 30 ? in[i] >> (bits - 30) : in[i] * (std::int64_t(1) << (30 - bits)));
-    std::uint64_t len2 = 0;  // < 3 * 2^60
-    for (const std::int32_t v : c) len2 += static_cast<std::uint64_t>(std::int64_t(v) * v);
+        c[i] = bits > 30 ? geo::shr_to_int32(in[i], bits - 30)
+                         : static_cast<std::int32_t>(in[i]) * (std::int32_t(1) << (30 - bits));
     // 1/sqrt(len2) = 1/sqrt(hi * 2^30) = m * 2^-(shift + 15); c * 2^14 / |c| = c * m * 2^-(shift + 1).
-    const scaled_u16 r = rsqrt32(static_cast<std::uint32_t>(len2 >> 30));  // hi in [2^28, 3 * 2^30)
+    const scaled_u16 r = rsqrt32(geo::sum_squares_hi30(c));  // in [2^28, 3 * 2^30)
     const int sh = r.shift + 1;  // 16..32
-    q2_14 out[3]{};
-    for (int i = 0; i < 3; ++i) {
-        const std::int64_t p = std::int64_t(c[i]) * std::int64_t(r.m);  // |p| < 2^46
-        const std::int64_t v = (p + (std::int64_t(1) << (sh - 1))) >> sh;
-        out[i] = q2_14::from_raw(static_cast<std::int16_t>(v < -16384 ? -16384 : (v > 16384 ? 16384 : v)));
-    }
-    return {out[0], out[1], out[2]};
+    const auto unit = [&](int i) {
+        const std::int32_t v = geo::mul_round_shift_split(c[i], r.m, sh);
+        return q2_14::from_raw(static_cast<std::int16_t>(v < -16384 ? -16384 : (v > 16384 ? 16384 : v)));
+    };
+    return {unit(0), unit(1), unit(2)};
 }
 
 // The view-space unit normal of vertex i (normal_default when the mesh has none): the exact 64-bit
@@ -79,7 +80,7 @@ struct shade_transform {
 [[nodiscard]] inline vec3_n view_normal(const mesh& m, const shade_transform& st, std::uint32_t i) {
     if (m.normals == nullptr) return normal_default;
     const std::int16_t* n = m.normals + 3 * static_cast<std::size_t>(i);
-    std::int64_t r[3]{};
+    std::int64_t r[3];
     for (int row = 0; row < 3; ++row) {
         const std::int32_t mr[3] = {st.normal_matrix.m[row][0].raw(), st.normal_matrix.m[row][1].raw(),
                                     st.normal_matrix.m[row][2].raw()};
