@@ -6,6 +6,8 @@
 #include <random>
 
 #include "q3d/geometry/wide.hpp"
+#include "q3d/math/isqrt.hpp"
+#include "q3d/math/recip.hpp"
 #include "geo_seed.hpp"
 
 using namespace q3d;
@@ -103,6 +105,14 @@ TEST(GeometryWide, SplitRoundedRowIsTheWideRow) {
         const std::int32_t t = r32();
         ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
         ASSERT_EQ(geo::dot_32x16_q14(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
+        // t chosen so that the row lands within a few hundred of +-2^31 (where the 32-bit test hands over).
+        const std::int64_t v0 = row_q14_wide(row, p, 0);
+        const std::int64_t target = (i % 2 ? std::int64_t(INT32_MAX) : std::int64_t(INT32_MIN)) +
+                                    static_cast<std::int64_t>(rng() % 601) - 300;
+        const std::int64_t t2 = target - v0;
+        if (t2 < INT32_MIN || t2 > INT32_MAX) continue;
+        const std::int32_t tt = static_cast<std::int32_t>(t2);
+        ASSERT_EQ(geo::dot_32x16_q14_split(row, p, tt), row_q14_wide(row, p, tt)) << "seed " << seed << " i " << i;
     }
 }
 
@@ -151,5 +161,44 @@ TEST(GeometryWide, SplitSquaresAndRoundedProductsAreExact) {
         const std::uint32_t m = static_cast<std::uint32_t>(rng() % 65536);
         const int sh = 16 + static_cast<int>(rng() % 17);
         ASSERT_EQ(geo::mul_round_shift_split(c[0], m, sh), rounded(c[0], m, sh)) << "seed " << seed << " i " << i;
+    }
+}
+
+TEST(GeometryWide, SplitSquareRootAndFractionAreExact) {
+    const std::uint32_t seed = geo_test::seed("GeometryWide.SplitSqrt");
+    std::mt19937_64 rng(seed);
+    const auto sqrt_ok = [](std::uint64_t s) { ASSERT_EQ(geo::isqrt62_split(s), isqrt64(s)) << s; };
+    for (std::uint64_t s = 0; s < 100000; ++s) sqrt_ok(s);
+    for (int b = 0; b < 31; ++b)  // squares, their neighbours and the range's end
+        for (const std::uint64_t r : {(std::uint64_t(1) << b) - 1, std::uint64_t(1) << b, (std::uint64_t(1) << b) + 1,
+                                      (std::uint64_t(3) << b) / 2, (std::uint64_t(1) << 31) - 1}) {
+            if (r * r >= (std::uint64_t(1) << 62)) continue;
+            for (const std::uint64_t s : {r * r - (r > 0 ? 1 : 0), r * r, r * r + 1, r * r + 2 * r, r * r + 2 * r + 1})
+                if (s < (std::uint64_t(1) << 62)) sqrt_ok(s);
+        }
+    sqrt_ok((std::uint64_t(1) << 62) - 1);
+    const auto frac_ok = [](std::uint32_t n, std::uint32_t d) {
+        ASSERT_EQ(geo::unit_fraction14_split(n, d), static_cast<std::uint32_t>(div_round_s64(std::int64_t(n) << 14, d)))
+            << n << " / " << d;
+    };
+    for (std::uint32_t d = 1; d <= 300; ++d)
+        for (std::uint32_t n = 0; n <= d; ++n) frac_ok(n, d);
+    for (const std::uint32_t d : {0x7FFFFFFFu, 0x7FFFFFFEu, 1u << 30, (1u << 29) + 1, 1u << 29, 3u << 28})
+        for (const std::uint32_t n : {0u, 1u, d / 2, d / 2 + 1, d / 3, d - 1, d}) frac_ok(n, d);
+    for (int i = 0; i < 1000000; ++i) {
+        const std::uint64_t s = rng() >> (2 + rng() % 62);
+        sqrt_ok(s);
+        const std::uint32_t d = 1 + static_cast<std::uint32_t>(rng() % INT32_MAX);
+        frac_ok(static_cast<std::uint32_t>(rng() % (std::uint64_t(d) + 1)), d);
+        const std::int32_t lim = (1 << 30) - 1;
+        const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2ull * lim + 1)) - lim) >> (rng() % 31); };
+        const std::int32_t c[3] = {r(), r(), r()};
+        const std::uint64_t ref = std::uint64_t(std::int64_t(c[0]) * c[0]) + std::uint64_t(std::int64_t(c[1]) * c[1]) +
+                                  std::uint64_t(std::int64_t(c[2]) * c[2]);
+        ASSERT_EQ(geo::sum_squares_split(c), ref) << "seed " << seed << " i " << i;
+        if (HasFatalFailure()) {
+            std::printf("seed %u\n", seed);
+            return;
+        }
     }
 }

@@ -73,14 +73,34 @@ struct dot_parts_32x16 {
 
 // sat32(floor((dot(a, b) + t * 2^14 + 2^13) / 2^14)): a q16_16 row times a q2_14 position plus the
 // q16_16 translation t, rounded to nearest (ties toward +infinity, detail::shr_round) and saturated -
-// transform_point's row. From the parts: dot + t*2^14 + 2^13 = 2^14 * (4 hi_sum + mid + t) + (low +
-// 2^13), and 0 <= low + 2^13 < 2^13 + 3 * 2^14, so the floor is 4 hi_sum + mid + t + ((low + 2^13) >> 14)
-// exactly (the 64-bit sum holds it; only the saturation looks at the top word). Exact: equal to the
-// 64-bit form for every input (tests/geometry/test_wide.cpp).
+// transform_point's row. With h_i = (a_i >> 16) * b_i and l_i = (a_i & 0xFFFF) * b_i (int32, as in
+// dot_32x16_parts): dot + t*2^14 + 2^13 = 2^14 * (4 H + t + mid) + (low + 2^13) with H = sum h_i,
+// mid = sum (l_i >> 14), low = sum (l_i & 0x3FFF), and 0 <= low + 2^13 < 2^13 + 3 * 2^14, so the floor
+// is V = 4 H + t + mid + c, c = (low + 2^13) >> 14 in {0, 1, 2}, exactly. Its low 32 bits come from
+// wrapping uint32 sums. Whether V fits int32 is decided from E = sum (h_i >> 3) + (t >> 5) +
+// (mid >> 5): each shift floors by less than 1, so V / 32 lies in [E, E + 6), and for
+// -2^26 <= E <= 2^26 - 7 that puts V in [-2^31, 2^31 - 32]: the wrapped sum is V. Otherwise (a
+// vertex at or near the edge of the q16_16 range) V is summed in 64 bits and saturated. All 32-bit
+// on ARMv6-M but for that rare case; exact for every input (tests/geometry/test_wide.cpp against the
+// 64-bit form).
 [[nodiscard]] constexpr std::int32_t dot_32x16_q14_split(const std::int32_t a[3], const std::int16_t b[3],
                                                           std::int32_t t) {
-    const dot_parts_32x16 d = dot_32x16_parts(a, b);
-    return sat32(d.hi_sum * 4 + (std::int64_t(t) + d.mid + ((d.low + 8192) >> 14)));
+    const std::uint32_t m16 = 0xFFFFu, m14 = 0x3FFFu;
+    const std::int32_t h0 = (a[0] >> 16) * b[0], h1 = (a[1] >> 16) * b[1], h2 = (a[2] >> 16) * b[2];
+    const std::int32_t l0 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[0]) & m16) * b[0];
+    const std::int32_t l1 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[1]) & m16) * b[1];
+    const std::int32_t l2 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[2]) & m16) * b[2];
+    const std::int32_t mid = (l0 >> 14) + (l1 >> 14) + (l2 >> 14);
+    const std::uint32_t low = (static_cast<std::uint32_t>(l0) & m14) + (static_cast<std::uint32_t>(l1) & m14) +
+                              (static_cast<std::uint32_t>(l2) & m14) + 8192u;
+    const std::int32_t c = static_cast<std::int32_t>(low >> 14);
+    const std::int32_t e = (h0 >> 3) + (h1 >> 3) + (h2 >> 3) + (t >> 5) + (mid >> 5);
+    if (e >= -(std::int32_t(1) << 26) && e <= (std::int32_t(1) << 26) - 7) {
+        const std::uint32_t hs = static_cast<std::uint32_t>(h0) + static_cast<std::uint32_t>(h1) + static_cast<std::uint32_t>(h2);
+        return q3d::detail::bits_as_int32((hs << 2) + static_cast<std::uint32_t>(t) + static_cast<std::uint32_t>(mid) +
+                                          static_cast<std::uint32_t>(c));
+    }
+    return sat32((std::int64_t(h0) + h1 + h2) * 4 + (std::int64_t(t) + mid + c));
 }
 
 [[nodiscard]] constexpr std::int32_t dot_32x16_q14(const std::int32_t a[3], const std::int16_t b[3], std::int32_t t) {
@@ -139,21 +159,35 @@ struct dot_parts_32x16 {
     return q3d::detail::bits_as_int32(hi) >> (s - 32);
 }
 
-// floor((c0^2 + c1^2 + c2^2) / 2^30) for |c| < 2^30 (the result is below 3 * 2^30), from 32-bit
-// products only: u = |c| = uh * 2^15 + ul (uh, ul < 2^15), u^2 = uh^2 * 2^30 + uh*ul * 2^16 + ul^2, so
-// with A = sum uh^2, Y = sum uh*ul, Z = sum ul^2 (each < 3 * 2^30, uint32) the floor is
-// A + floor((Y + floor(Z / 2^16)) / 2^14) (Y is whole, so flooring Z / 2^16 first changes nothing).
-// Nine MULS; exact (tests/geometry/test_wide.cpp against the 64-bit sum).
-[[nodiscard]] constexpr std::uint32_t sum_squares_hi30(const std::int32_t c[3]) {
-    std::uint32_t a = 0, y = 0, z = 0;
+// c0^2 + c1^2 + c2^2 for |c| < 2^30 (below 3 * 2^60) from 32-bit products only: u = |c| = uh * 2^15
+// + ul (uh, ul < 2^15), u^2 = uh^2 * 2^30 + uh*ul * 2^16 + ul^2, so the sum is A * 2^30 + Y * 2^16 + Z
+// with A = sum uh^2, Y = sum uh*ul, Z = sum ul^2 (each < 3 * 2^30, uint32). Nine MULS.
+struct squares_parts {
+    std::uint32_t a, y, z;
+};
+[[nodiscard]] constexpr squares_parts sum_squares_parts(const std::int32_t c[3]) {
+    squares_parts p{0, 0, 0};
     for (int i = 0; i < 3; ++i) {
         const std::uint32_t u = c[i] < 0 ? 0u - static_cast<std::uint32_t>(c[i]) : static_cast<std::uint32_t>(c[i]);
         const std::uint32_t uh = u >> 15, ul = u & 0x7FFFu;
-        a += uh * uh;
-        y += uh * ul;
-        z += ul * ul;
+        p.a += uh * uh;
+        p.y += uh * ul;
+        p.z += ul * ul;
     }
-    return a + ((y + (z >> 16)) >> 14);
+    return p;
+}
+
+// The whole sum (constant 64-bit shifts and additions only). Exact (tests/geometry/test_wide.cpp).
+[[nodiscard]] constexpr std::uint64_t sum_squares_split(const std::int32_t c[3]) {
+    const squares_parts p = sum_squares_parts(c);
+    return (std::uint64_t(p.a) << 30) + (std::uint64_t(p.y) << 16) + p.z;
+}
+
+// floor(sum / 2^30) (below 3 * 2^30) in 32 bits: A + floor((Y + floor(Z / 2^16)) / 2^14) (Y is whole,
+// so flooring Z / 2^16 first changes nothing). Exact (tests/geometry/test_wide.cpp).
+[[nodiscard]] constexpr std::uint32_t sum_squares_hi30(const std::int32_t c[3]) {
+    const squares_parts p = sum_squares_parts(c);
+    return p.a + ((p.y + (p.z >> 16)) >> 14);
 }
 
 // floor((c * m + 2^(sh-1)) / 2^sh) (c * m rounded to nearest at bit sh, ties up) for |c| < 2^30,
@@ -168,6 +202,52 @@ struct dot_parts_32x16 {
     const int e = sh - 16;
     if (e == 0) return a + static_cast<std::int32_t>((lm >> 15) & 1u);
     return (a + (std::int32_t(1) << (e - 1))) >> e;
+}
+
+// floor(sqrt(s)) for s < 2^62 (isqrt64's result) with 32-bit operations for all but the last of its
+// 31 base-4 digits: after digit j the remainder s_j - root_j^2 is at most 2 root_j < 2^(32 - j)
+// (s_j = floor(s / 4^j) < 2^(62 - 2j)), so digit j's 4 rem + 3 and trial 4 root + 1 stay below
+// 2^(33 - j) and fit uint32 for every j >= 1; digit 0 takes 64-bit words (on ARMv6-M ~10
+// instructions a digit instead of the 64-bit loop's ~35). Exact (tests/geometry/test_wide.cpp
+// against isqrt64).
+[[nodiscard]] constexpr std::uint32_t isqrt62_split(std::uint64_t s) {
+    const std::uint32_t hi = static_cast<std::uint32_t>(s >> 32), lo = static_cast<std::uint32_t>(s);
+    std::uint32_t root = 0, rem = 0;
+    // Digits 30..1, read from the top of the two words as they are shifted up (digit 31 is 0).
+    std::uint32_t h = (hi << 2) | (lo >> 30), l = lo << 2;
+    for (int j = 30; j >= 1; --j) {
+        rem = (rem << 2) | (h >> 30);
+        h = (h << 2) | (l >> 30);
+        l <<= 2;
+        root <<= 1;
+        const std::uint32_t trial = (root << 1) | 1u;
+        if (rem >= trial) {
+            rem -= trial;
+            root |= 1u;
+        }
+    }
+    // Digit 0: 4 rem + 3 and 4 root + 1 may reach 2^33.
+    const std::uint64_t rem64 = (std::uint64_t(rem) << 2) | (lo & 3u);
+    const std::uint64_t trial = (std::uint64_t(root) << 2) | 1u;
+    return (root << 1) | (rem64 >= trial ? 1u : 0u);
+}
+
+// floor(n * 2^14 / d + 1/2) for 0 <= n <= d, 0 < d < 2^31 (the magnitude of div_round_s64(c * 2^14,
+// len), math/recip.hpp, whose ties go away from zero): 14 steps of restoring division (the remainder
+// stays below d, so doubling it fits uint32), then the rounding on the remainder. Exact
+// (tests/geometry/test_wide.cpp against the 64-bit division).
+[[nodiscard]] constexpr std::uint32_t unit_fraction14_split(std::uint32_t n, std::uint32_t d) {
+    std::uint32_t q = n >= d ? 1u : 0u;
+    std::uint32_t r = n - q * d;
+    for (int i = 0; i < 14; ++i) {
+        r <<= 1;
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    return q + (r >= d - r ? 1u : 0u);
 }
 
 // The vector (x, y, z) scaled to length 2^frac_bits, each component rounded to nearest (ties toward

@@ -10,6 +10,8 @@
 
 #include "q3d/geometry/transform.hpp"
 #include "q3d/geometry/vertex.hpp"
+#include "q3d/geometry/wide.hpp"
+#include "q3d/math/bits.hpp"
 #include "q3d/math/normalize.hpp"
 #include "q3d/shade/evaluate.hpp"
 #include "q3d/shade/gouraud.hpp"
@@ -18,24 +20,33 @@
 
 namespace q3d::shade {
 
-// The flat intensity of triangle (i0, i1, i2): face normal, centroid, light_at. 64-bit setup.
-template <unsigned Features, int MaxLights, class Spec>
-[[nodiscard]] inline rgb_intensity face_intensity(const mesh& m, const shade_transform& st,
-                                                  const lighting<MaxLights>& lt, const Spec& spec,
-                                                  std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-    const vec4_16 a = transform_vertex(st.xf.model_view, m, i0), b = transform_vertex(st.xf.model_view, m, i1),
-                  c = transform_vertex(st.xf.model_view, m, i2);
+// The face normal (b - a) x (c - a) of three view-space positions, each component brought below 2^30
+// (halved, truncating toward zero, as many times as the largest needs). Edges of saturated vertices
+// reach 2^32: then both edges are halved until every product fits int64 (no UB; only triangles over
+// 2^15 units long are touched, and the normal's direction barely changes). When every edge component
+// is below 2^15 (0.5 units: every triangle of a usual mesh) the products are below 2^30 and the
+// cross product below 2^31, so it is the same computation in int32 (no __aeabi_lmul on the M0).
+inline void face_cross(const vec4_16& a, const vec4_16& b, const vec4_16& c, std::int32_t out[3]) {
     std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
-                                std::int64_t(b.z.raw()) - a.z.raw()};
+                          std::int64_t(b.z.raw()) - a.z.raw()};
     std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
-                                std::int64_t(c.z.raw()) - a.z.raw()};
-    // Edges of saturated vertices reach 2^32: halve both until every product fits int64 (no UB; only
-    // triangles over 2^15 units long are touched, and the normal's direction barely changes).
+                          std::int64_t(c.z.raw()) - a.z.raw()};
     std::int64_t em = 0;
     for (int k = 0; k < 3; ++k) {
         const std::int64_t a1 = e1[k] < 0 ? -e1[k] : e1[k], a2 = e2[k] < 0 ? -e2[k] : e2[k];
         em = a1 > em ? a1 : em;
         em = a2 > em ? a2 : em;
+    }
+    if (em < 32768) {
+        const auto u = [&](int k) { return static_cast<std::int32_t>(e1[k]); };
+        const auto v = [&](int k) { return static_cast<std::int32_t>(e2[k]); };
+        std::int32_t n[3] = {u(1) * v(2) - u(2) * v(1), u(2) * v(0) - u(0) * v(2), u(0) * v(1) - u(1) * v(0)};
+        std::int32_t mx = 0;
+        for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
+        for (; mx >= (std::int32_t(1) << 30); mx /= 2)
+            for (std::int32_t& x : n) x /= 2;
+        for (int k = 0; k < 3; ++k) out[k] = n[k];
+        return;
     }
     for (; em >= (std::int64_t(1) << 31); em /= 2)
         for (int k = 0; k < 3; ++k) {
@@ -45,14 +56,48 @@ template <unsigned Features, int MaxLights, class Spec>
     std::int64_t n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     // Bring the cross product (up to ~2^66 in theory, far less in practice) into q16_16 raw range.
     std::int64_t mx = 0;
-    for (std::int64_t v : n) mx = (v < 0 ? -v : v) > mx ? (v < 0 ? -v : v) : mx;
+    for (std::int64_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
     while (mx >= (std::int64_t(1) << 30)) {
-        for (std::int64_t& v : n) v /= 2;
+        for (std::int64_t& x : n) x /= 2;
         mx /= 2;
     }
-    const vec3_n un = normalize(vec3_16{q16_16::from_raw(static_cast<std::int32_t>(n[0])),
-                                        q16_16::from_raw(static_cast<std::int32_t>(n[1])),
-                                        q16_16::from_raw(static_cast<std::int32_t>(n[2]))});
+    for (int k = 0; k < 3; ++k) out[k] = static_cast<std::int32_t>(n[k]);
+}
+
+// normalize(vec3_16{n}) (math/normalize.hpp: prescale to [2^29, 2^30), isqrt64 of the squared
+// length, three divisions rounded to nearest with ties away from zero) with the same result from
+// 32-bit operations: geometry/wide.hpp's sum_squares_split (nine 16x16 MULS), isqrt62_split and
+// unit_fraction14_split (|c| <= floor(sqrt(s)) = len, so n <= d holds). Exact
+// (tests/geometry/test_flat_normal.cpp against normalize()).
+[[nodiscard]] inline vec3_n face_unit_normal(const std::int32_t n[3]) {
+    std::uint32_t mx = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::uint32_t a = n[i] < 0 ? 0u - static_cast<std::uint32_t>(n[i]) : static_cast<std::uint32_t>(n[i]);
+        mx = a > mx ? a : mx;
+    }
+    if (mx == 0) return normal_default;
+    const int sh = clz32(mx) - 2;  // mx <= 2^31: -2..29
+    std::int32_t c[3];
+    for (int i = 0; i < 3; ++i) c[i] = sh >= 0 ? n[i] * (std::int32_t(1) << sh) : n[i] >> -sh;
+    const std::uint32_t len = geo::isqrt62_split(geo::sum_squares_split(c));  // in [2^29, 2^31)
+    const auto unit = [&](std::int32_t v) {
+        const std::uint32_t a = v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
+        const std::int32_t q = static_cast<std::int32_t>(geo::unit_fraction14_split(a, len));  // <= 2^14
+        return q2_14::from_raw(static_cast<std::int16_t>(v < 0 ? -q : q));
+    };
+    return {unit(c[0]), unit(c[1]), unit(c[2])};
+}
+
+// The flat intensity of triangle (i0, i1, i2): face normal, centroid, light_at. Per drawn triangle.
+template <unsigned Features, int MaxLights, class Spec>
+[[nodiscard]] inline rgb_intensity face_intensity(const mesh& m, const shade_transform& st,
+                                                  const lighting<MaxLights>& lt, const Spec& spec,
+                                                  std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+    const vec4_16 a = transform_vertex(st.xf.model_view, m, i0), b = transform_vertex(st.xf.model_view, m, i1),
+                  c = transform_vertex(st.xf.model_view, m, i2);
+    std::int32_t n[3];
+    face_cross(a, b, c, n);
+    const vec3_n un = face_unit_normal(n);
     std::int32_t p[3] = {0, 0, 0};
     if constexpr (needs_position(Features)) {
         const std::int64_t sum[3] = {std::int64_t(a.x.raw()) + b.x.raw() + c.x.raw(),

@@ -1,0 +1,105 @@
+// Flat shading's face normal (shade/flat.hpp): face_cross and face_unit_normal, the 32-bit forms,
+// against the 64-bit computation they replace (the cross product in int64 with the same halvings,
+// then math/normalize.hpp's normalize): equal on boundary sets and a seeded sweep.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+
+#include "geo_seed.hpp"
+#include "q3d/math/normalize.hpp"
+#include "q3d/shade/flat.hpp"
+
+using namespace q3d;
+
+namespace {
+
+// The cross product as face_intensity computed it before the 32-bit path.
+void cross_wide(const vec4_16& a, const vec4_16& b, const vec4_16& c, std::int32_t out[3]) {
+    std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
+                          std::int64_t(b.z.raw()) - a.z.raw()};
+    std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
+                          std::int64_t(c.z.raw()) - a.z.raw()};
+    std::int64_t em = 0;
+    for (int k = 0; k < 3; ++k) em = std::max({em, e1[k] < 0 ? -e1[k] : e1[k], e2[k] < 0 ? -e2[k] : e2[k]});
+    for (; em >= (std::int64_t(1) << 31); em /= 2)
+        for (int k = 0; k < 3; ++k) {
+            e1[k] /= 2;
+            e2[k] /= 2;
+        }
+    std::int64_t n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    std::int64_t mx = 0;
+    for (std::int64_t v : n) mx = std::max(mx, v < 0 ? -v : v);
+    while (mx >= (std::int64_t(1) << 30)) {
+        for (std::int64_t& v : n) v /= 2;
+        mx /= 2;
+    }
+    for (int k = 0; k < 3; ++k) out[k] = static_cast<std::int32_t>(n[k]);
+}
+
+void same_normal(const std::int32_t n[3]) {
+    const vec3_n a = shade::face_unit_normal(n);
+    const vec3_n b = normalize(vec3_16{q16_16::from_raw(n[0]), q16_16::from_raw(n[1]), q16_16::from_raw(n[2])});
+    ASSERT_EQ(a.x.raw(), b.x.raw()) << n[0] << " " << n[1] << " " << n[2];
+    ASSERT_EQ(a.y.raw(), b.y.raw()) << n[0] << " " << n[1] << " " << n[2];
+    ASSERT_EQ(a.z.raw(), b.z.raw()) << n[0] << " " << n[1] << " " << n[2];
+}
+
+TEST(GeometryFlatNormal, UnitNormalEqualsNormalize) {
+    const std::uint32_t seed = geo_test::seed("GeometryFlatNormal.UnitNormal");
+    std::mt19937_64 rng(seed);
+    const std::int32_t edges[] = {INT32_MIN, INT32_MIN + 1, -(1 << 30), -(1 << 29), -65536, -3, -1, 0, 1, 2, 3, 7,
+                                  65535, (1 << 29) - 1, 1 << 29, (1 << 30) - 1, 1 << 30, INT32_MAX};
+    for (const std::int32_t x : edges)
+        for (const std::int32_t y : edges)
+            for (const std::int32_t z : {0, 1, -5, x}) {
+                const std::int32_t n[3] = {x, y, z};
+                same_normal(n);
+            }
+    for (int i = 0; i < 1000000; ++i) {
+        const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (32 + rng() % 32)); };
+        const std::int32_t n[3] = {r(), r(), r()};
+        same_normal(n);
+        if (HasFatalFailure()) {
+            std::printf("seed %u\n", seed);
+            return;
+        }
+    }
+}
+
+TEST(GeometryFlatNormal, CrossProductEqualsTheWideOne) {
+    const std::uint32_t seed = geo_test::seed("GeometryFlatNormal.Cross");
+    std::mt19937_64 rng(seed);
+    const auto same = [](const vec4_16& a, const vec4_16& b, const vec4_16& c) {
+        std::int32_t x[3], y[3];
+        shade::face_cross(a, b, c, x);
+        cross_wide(a, b, c, y);
+        for (int k = 0; k < 3; ++k) ASSERT_EQ(x[k], y[k]) << k;
+    };
+    const auto q = [](std::int32_t v) { return q16_16::from_raw(v); };
+    // Edges at the 32-bit path's limit (32767) and just beyond, and saturated vertices.
+    for (const std::int32_t d : {-32768, -32767, -1, 0, 1, 32766, 32767, 32768})
+        for (const std::int32_t e : {-32768, -32767, 0, 32767, 32768}) {
+            const vec4_16 a{q(100), q(-200), q(300), q(0)};
+            same(a, {q(100 + d), q(-200 + e), q(300 + d), q(0)}, {q(100 + e), q(-200 - d), q(300 - e), q(0)});
+        }
+    same({q(INT32_MIN), q(INT32_MAX), q(0), q(0)}, {q(INT32_MAX), q(INT32_MIN), q(1), q(0)}, {q(0), q(0), q(INT32_MAX), q(0)});
+    for (int i = 0; i < 1000000; ++i) {
+        const int bits = 1 + static_cast<int>(rng() % 32);
+        const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (64 - bits)); };
+        const vec4_16 a{q(r()), q(r()), q(r()), q(0)};
+        const auto near = [&](q16_16 base) {
+            const std::int64_t v = std::int64_t(base.raw()) + (r() >> (rng() % 32));
+            return q(static_cast<std::int32_t>(v < INT32_MIN ? INT32_MIN : (v > INT32_MAX ? INT32_MAX : v)));
+        };
+        same(a, {near(a.x), near(a.y), near(a.z), q(0)}, {near(a.x), near(a.y), near(a.z), q(0)});
+        if (HasFatalFailure()) {
+            std::printf("seed %u\n", seed);
+            return;
+        }
+    }
+}
+
+} // namespace
