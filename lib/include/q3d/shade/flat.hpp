@@ -142,9 +142,7 @@ struct position_vertex {
     const mesh* m;
     const shade_transform* st;
     [[nodiscard]] constexpr clip_vertex<0> operator()(std::uint32_t i) const {
-        clip_vertex<0> cv{};
-        cv.pos = transform_vertex(st->xf.mvp, *m, i);
-        return cv;
+        return {transform_vertex(st->xf.mvp, *m, i), {0}};  // built whole: no memset
     }
 };
 

@@ -116,17 +116,15 @@ struct smooth_vertex {
     const shade_transform* st;
 
     [[nodiscard]] constexpr clip_vertex<nv> operator()(std::uint32_t i) const {
-        clip_vertex<nv> cv{};
-        cv.pos = transform_vertex(st->xf.mvp, *m, i);
+        // Built whole (no value-initialised temporary: at -Os a memset call per vertex on the M0).
+        const vec4_16 pos = transform_vertex(st->xf.mvp, *m, i);
         const vec3_n n = view_normal(*m, *st, i);
-        cv.v[0] = n.x.raw();
-        cv.v[1] = n.y.raw();
-        cv.v[2] = n.z.raw();
         if constexpr (nv == 6) {
             const view_point p = view_position(*m, *st, i);
-            for (int c = 0; c < 3; ++c) cv.v[3 + c] = p.varying[c];
+            return {pos, {n.x.raw(), n.y.raw(), n.z.raw(), p.varying[0], p.varying[1], p.varying[2]}};
+        } else {
+            return {pos, {n.x.raw(), n.y.raw(), n.z.raw()}};
         }
-        return cv;
     }
 };
 
@@ -139,8 +137,7 @@ struct gouraud_vertex {
     const Spec* spec;
 
     [[nodiscard]] clip_vertex<gouraud_varyings> operator()(std::uint32_t i) const {
-        clip_vertex<gouraud_varyings> cv{};
-        cv.pos = transform_vertex(st->xf.mvp, *m, i);
+        const vec4_16 pos = transform_vertex(st->xf.mvp, *m, i);
         const vec3_n n = view_normal(*m, *st, i);
         std::int32_t p[3] = {0, 0, 0};
         if constexpr (needs_position(Features)) {
@@ -148,10 +145,10 @@ struct gouraud_vertex {
             for (int c = 0; c < 3; ++c) p[c] = vp.kernel[c];
         }
         const rgb_intensity I = light_at<Features>(*lt, *spec, n, p);
-        cv.v[0] = static_cast<std::int32_t>((I.r + 256u) >> 9);
-        cv.v[1] = static_cast<std::int32_t>((I.g + 256u) >> 9);
-        cv.v[2] = static_cast<std::int32_t>((I.b + 256u) >> 9);
-        return cv;
+        // Built whole (no value-initialised temporary: a memset call per vertex on the M0).
+        return {pos,
+                {static_cast<std::int32_t>((I.r + 256u) >> 9), static_cast<std::int32_t>((I.g + 256u) >> 9),
+                 static_cast<std::int32_t>((I.b + 256u) >> 9)}};
     }
 };
 
