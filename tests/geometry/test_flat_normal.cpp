@@ -17,7 +17,7 @@ using namespace q3d;
 namespace {
 
 // The cross product as face_intensity computed it before the 32-bit path.
-void cross_wide(const vec4_16& a, const vec4_16& b, const vec4_16& c, std::int32_t out[3]) {
+void cross_wide(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
     std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
                           std::int64_t(b.z.raw()) - a.z.raw()};
     std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
@@ -72,7 +72,7 @@ TEST(GeometryFlatNormal, UnitNormalEqualsNormalize) {
 TEST(GeometryFlatNormal, CrossProductEqualsTheWideOne) {
     const std::uint32_t seed = geo_test::seed("GeometryFlatNormal.Cross");
     std::mt19937_64 rng(seed);
-    const auto same = [](const vec4_16& a, const vec4_16& b, const vec4_16& c) {
+    const auto same = [](const vec3_16& a, const vec3_16& b, const vec3_16& c) {
         std::int32_t x[3], y[3];
         shade::face_cross(a, b, c, x);
         cross_wide(a, b, c, y);
@@ -82,19 +82,19 @@ TEST(GeometryFlatNormal, CrossProductEqualsTheWideOne) {
     // Edges at the 32-bit path's limit (32767) and just beyond, and saturated vertices.
     for (const std::int32_t d : {-32768, -32767, -1, 0, 1, 32766, 32767, 32768})
         for (const std::int32_t e : {-32768, -32767, 0, 32767, 32768}) {
-            const vec4_16 a{q(100), q(-200), q(300), q(0)};
-            same(a, {q(100 + d), q(-200 + e), q(300 + d), q(0)}, {q(100 + e), q(-200 - d), q(300 - e), q(0)});
+            const vec3_16 a{q(100), q(-200), q(300)};
+            same(a, {q(100 + d), q(-200 + e), q(300 + d)}, {q(100 + e), q(-200 - d), q(300 - e)});
         }
-    same({q(INT32_MIN), q(INT32_MAX), q(0), q(0)}, {q(INT32_MAX), q(INT32_MIN), q(1), q(0)}, {q(0), q(0), q(INT32_MAX), q(0)});
+    same({q(INT32_MIN), q(INT32_MAX), q(0)}, {q(INT32_MAX), q(INT32_MIN), q(1)}, {q(0), q(0), q(INT32_MAX)});
     for (int i = 0; i < 1000000; ++i) {
         const int bits = 1 + static_cast<int>(rng() % 32);
         const auto r = [&] { return static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (64 - bits)); };
-        const vec4_16 a{q(r()), q(r()), q(r()), q(0)};
+        const vec3_16 a{q(r()), q(r()), q(r())};
         const auto near = [&](q16_16 base) {
             const std::int64_t v = std::int64_t(base.raw()) + (r() >> (rng() % 32));
             return q(static_cast<std::int32_t>(v < INT32_MIN ? INT32_MIN : (v > INT32_MAX ? INT32_MAX : v)));
         };
-        same(a, {near(a.x), near(a.y), near(a.z), q(0)}, {near(a.x), near(a.y), near(a.z), q(0)});
+        same(a, {near(a.x), near(a.y), near(a.z)}, {near(a.x), near(a.y), near(a.z)});
         if (HasFatalFailure()) {
             std::printf("seed %u\n", seed);
             return;

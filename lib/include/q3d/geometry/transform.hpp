@@ -56,15 +56,23 @@ struct draw_transform {
     return t;
 }
 
-// M * (x, y, z, 1) for a q2_14 position p[0..3); result in q16_16.
+// Row i of M * (x, y, z, 1) for a q2_14 position p[0..3), in q16_16. q16_16 * q2_14 has 30 fraction
+// bits; the translation column is lifted to match.
+[[nodiscard]] constexpr q16_16 transform_row(const mat4& m, const std::int16_t* p, int i) {
+    const std::int32_t r[3] = {m.m[i][0].raw(), m.m[i][1].raw(), m.m[i][2].raw()};
+    return q16_16::from_raw(geo::dot_32x16_q14(r, p, m.m[i][3].raw()));
+}
+
+// M * (x, y, z, 1) for a q2_14 position p[0..3); result in q16_16. (Built whole, no zero-filled
+// array: at -Os a memset call on the M0.)
 [[nodiscard]] constexpr vec4_16 transform_point(const mat4& m, const std::int16_t* p) {
-    // q16_16 * q2_14 has 30 fraction bits; the translation column is lifted to match. (No zero-filled
-    // array: at -Os a memset call on the M0.)
-    const auto row = [&](int i) {
-        const std::int32_t r[3] = {m.m[i][0].raw(), m.m[i][1].raw(), m.m[i][2].raw()};
-        return q16_16::from_raw(geo::dot_32x16_q14(r, p, m.m[i][3].raw()));
-    };
-    return {row(0), row(1), row(2), row(3)};
+    return {transform_row(m, p, 0), transform_row(m, p, 1), transform_row(m, p, 2), transform_row(m, p, 3)};
+}
+
+// The x, y, z rows of transform_point(m, p) (the same values; w not computed: a face normal or a
+// centroid needs no w).
+[[nodiscard]] constexpr vec3_16 transform_point_xyz(const mat4& m, const std::int16_t* p) {
+    return {transform_row(m, p, 0), transform_row(m, p, 1), transform_row(m, p, 2)};
 }
 
 // Vertex i of mesh m through M (m.positions must hold it).

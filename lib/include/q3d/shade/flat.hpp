@@ -26,7 +26,7 @@ namespace q3d::shade {
 // 2^15 units long are touched, and the normal's direction barely changes). When every edge component
 // is below 2^15 (0.5 units: every triangle of a usual mesh) the products are below 2^30 and the
 // cross product below 2^31, so it is the same computation in int32 (no __aeabi_lmul on the M0).
-inline void face_cross(const vec4_16& a, const vec4_16& b, const vec4_16& c, std::int32_t out[3]) {
+inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
     std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
                           std::int64_t(b.z.raw()) - a.z.raw()};
     std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
@@ -93,8 +93,11 @@ template <unsigned Features, int MaxLights, class Spec>
 [[nodiscard]] inline rgb_intensity face_intensity(const mesh& m, const shade_transform& st,
                                                   const lighting<MaxLights>& lt, const Spec& spec,
                                                   std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-    const vec4_16 a = transform_vertex(st.xf.model_view, m, i0), b = transform_vertex(st.xf.model_view, m, i1),
-                  c = transform_vertex(st.xf.model_view, m, i2);
+    // View-space x, y, z only (w is not used): 9 rows instead of 12.
+    const auto view = [&](std::uint32_t i) {
+        return transform_point_xyz(st.xf.model_view, m.positions + 3 * static_cast<std::size_t>(i));
+    };
+    const vec3_16 a = view(i0), b = view(i1), c = view(i2);
     std::int32_t n[3];
     face_cross(a, b, c, n);
     const vec3_n un = face_unit_normal(n);
