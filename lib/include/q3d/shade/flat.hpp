@@ -24,9 +24,36 @@ namespace q3d::shade {
 // (halved, truncating toward zero, as many times as the largest needs). Edges of saturated vertices
 // reach 2^32: then both edges are halved until every product fits int64 (no UB; only triangles over
 // 2^15 units long are touched, and the normal's direction barely changes). When every edge component
-// is below 2^15 (0.5 units: every triangle of a usual mesh) the products are below 2^30 and the
-// cross product below 2^31, so it is the same computation in int32 (no __aeabi_lmul on the M0).
+// lies in [-2^15, 2^15) (0.5 units: every triangle of a usual mesh) it is the same computation in
+// int32 (no __aeabi_lmul and no 64-bit compare on the M0).
+namespace detail {
+// |v| < 2^(bits-1) as one unsigned compare of the biased value (for an OR of several).
+[[nodiscard]] constexpr std::uint32_t biased30(std::int32_t v) { return static_cast<std::uint32_t>(v) + (1u << 30); }
+[[nodiscard]] constexpr std::uint32_t biased15(std::int32_t v) { return static_cast<std::uint32_t>(v) + (1u << 15); }
+} // namespace detail
+
 inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
+    // Every coordinate in [-2^30, 2^30): the edges fit int32; every edge in [-2^15, 2^15): products
+    // within [-(2^30 - 2^15), 2^30], cross product within +-(2^31 - 2^15): all int32, and no halving
+    // of the edges (that needs 2^31). The same values as the 64-bit path below.
+    const std::int32_t p[9] = {a.x.raw(), a.y.raw(), a.z.raw(), b.x.raw(), b.y.raw(), b.z.raw(),
+                               c.x.raw(), c.y.raw(), c.z.raw()};
+    std::uint32_t coords = 0;
+    for (const std::int32_t v : p) coords |= detail::biased30(v);
+    if (coords < (1u << 31)) {
+        const std::int32_t u[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]}, v[3] = {p[6] - p[0], p[7] - p[1], p[8] - p[2]};
+        std::uint32_t edges = 0;
+        for (int k = 0; k < 3; ++k) edges |= detail::biased15(u[k]) | detail::biased15(v[k]);
+        if (edges < (1u << 16)) {
+            std::int32_t n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            std::int32_t mx = 0;
+            for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
+            for (; mx >= (std::int32_t(1) << 30); mx /= 2)
+                for (std::int32_t& x : n) x /= 2;
+            for (int k = 0; k < 3; ++k) out[k] = n[k];
+            return;
+        }
+    }
     std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
                           std::int64_t(b.z.raw()) - a.z.raw()};
     std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
@@ -36,17 +63,6 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
         const std::int64_t a1 = e1[k] < 0 ? -e1[k] : e1[k], a2 = e2[k] < 0 ? -e2[k] : e2[k];
         em = a1 > em ? a1 : em;
         em = a2 > em ? a2 : em;
-    }
-    if (em < 32768) {
-        const auto u = [&](int k) { return static_cast<std::int32_t>(e1[k]); };
-        const auto v = [&](int k) { return static_cast<std::int32_t>(e2[k]); };
-        std::int32_t n[3] = {u(1) * v(2) - u(2) * v(1), u(2) * v(0) - u(0) * v(2), u(0) * v(1) - u(1) * v(0)};
-        std::int32_t mx = 0;
-        for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
-        for (; mx >= (std::int32_t(1) << 30); mx /= 2)
-            for (std::int32_t& x : n) x /= 2;
-        for (int k = 0; k < 3; ++k) out[k] = n[k];
-        return;
     }
     for (; em >= (std::int64_t(1) << 31); em /= 2)
         for (int k = 0; k < 3; ++k) {
