@@ -38,3 +38,15 @@ TEST(Bits, Clz32) {
         EXPECT_EQ(clz32((1u << b) | 1u), 31 - b);
     }
 }
+
+// bit_length32 (the comparison ladder above 2^28, clz32 below) against 32 - clz32: every 16-bit x,
+// every bit boundary and its neighbours, and the whole top range in steps.
+TEST(Bits, BitLength32) {
+    for (std::uint32_t x = 0; x <= 0xFFFFu; ++x) ASSERT_EQ(bit_length32(x), 32 - clz32(x)) << x;
+    for (int b = 0; b < 32; ++b)
+        for (std::uint32_t x : {(1u << b) - 1u, 1u << b, (1u << b) + 1u, (2u << b) - 1u})
+            ASSERT_EQ(bit_length32(x), 32 - clz32(x)) << x;
+    for (std::uint64_t x = 1u << 28; x <= 0xFFFFFFFFu; x += 4099u)
+        ASSERT_EQ(bit_length32(std::uint32_t(x)), 32 - clz32(std::uint32_t(x))) << x;
+    EXPECT_EQ(bit_length32(0xFFFFFFFFu), 32);
+}

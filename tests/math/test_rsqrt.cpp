@@ -64,3 +64,43 @@ TEST(Rsqrt, RandomSweep) {
     report("rsqrt32 random", e);
     EXPECT_LE(e.max_err, rsqrt_bound);
 }
+
+namespace {
+// rsqrt32 as it was before the CLZ-free shift for x >= 2^28 (shift from clz32 for every x): the
+// fast path must give the same bits.
+scaled_u16 rsqrt32_clz(std::uint32_t x) {
+    x |= static_cast<std::uint32_t>(x == 0);
+    const int k = clz32(x) & ~1;
+    const std::uint32_t u = x << k;
+    const std::uint32_t hi = u >> 31;
+    const std::uint32_t y0 = detail::rsqrt_table[((u >> (23 + hi)) & 0x7Fu) | (hi << 7)];
+    const std::uint32_t uy = (u >> 16) * y0 + (((u & 0xFFFFu) * y0) >> 16);
+    const std::uint32_t uyy = (uy >> 16) * y0 + (((uy & 0xFFFFu) * y0) >> 16);
+    const std::int32_t e = detail::wrap_to<std::int32_t>(0x40000000u - uyy);
+    const std::int32_t y0s = static_cast<std::int32_t>(y0);
+    const std::int32_t y1 = (y0s << 8) + ((y0s * (e >> 8)) >> 15);
+    std::uint32_t m = static_cast<std::uint32_t>((y1 + 128) >> 8);
+    const std::uint32_t carry = m >> 16;
+    m >>= carry;
+    return {m, 31 - (k >> 1) - static_cast<int>(carry)};
+}
+void expect_same_rsqrt(std::uint32_t x) {
+    const scaled_u16 a = rsqrt32(x), b = rsqrt32_clz(x);
+    ASSERT_EQ(a.m, b.m) << x;
+    ASSERT_EQ(a.shift, b.shift) << x;
+}
+} // namespace
+
+// Bit identity with the CLZ formulation: every x <= 2^17, every 16-bit mantissa in both octaves at
+// each even shift around 2^28 and 2^30 (where the comparison picks the shift), and a random sweep.
+TEST(Rsqrt, ComparisonShiftMatchesClz) {
+    for (std::uint32_t x = 0; x <= (1u << 17); ++x) expect_same_rsqrt(x);
+    for (std::uint32_t m = 0; m <= 0xFFFFu; ++m)
+        for (int sh : {12, 13, 14, 15, 16})
+            for (std::uint32_t low : {0u, 1u, (1u << sh) - 1u}) expect_same_rsqrt((m << sh) | low);
+    std::uint64_t state = sweep_seed("Rsqrt.ComparisonShiftMatchesClz");
+    for (int i = 0; i < 1000000; ++i) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        expect_same_rsqrt(static_cast<std::uint32_t>(state >> 32));
+    }
+}

@@ -250,3 +250,44 @@ TEST(ShadeLighting, UnitOfBoundaries) {
                 }
             }
 }
+
+namespace {
+// unit_of as it was before its CLZ-free fast path: clz32 for the shift, shr_round32 and the general
+// normalize_n (clamp included). The fast path must give the same bits for every input.
+vec3_n unit_of_reference(std::int32_t x, std::int32_t y, std::int32_t z) {
+    const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
+    const int s = 32 - clz32(m) - 15;
+    using q3d::shade::detail::shr_round32;
+    return normalize_n(shr_round32(x, s), shr_round32(y, s), shr_round32(z, s));
+}
+void expect_same_unit(std::int32_t x, std::int32_t y, std::int32_t z) {
+    ASSERT_EQ(q3d::shade::detail::unit_of(x, y, z), unit_of_reference(x, y, z)) << x << " " << y << " " << z;
+}
+} // namespace
+
+// Bit identity of unit_of with the reference: every 16-bit x against boundary y and z at the
+// shifts around the ladder's (so the clamp of a component rounded to 2^15 is met), and a seeded sweep of interpolated
+// normals and of arbitrary vectors.
+TEST(ShadeLighting, UnitOfMatchesReference) {
+    const std::int32_t others[] = {0, -1, 16384, -32768, 65535, INT32_MIN};
+    for (int sh : {0, 1, 8, 13, 14, 15, 16})
+        for (std::int32_t x = -32768; x <= 32767; ++x)
+            for (std::int32_t y : others) {
+                const std::int32_t xs = static_cast<std::int32_t>(static_cast<std::uint32_t>(x) << sh);
+                expect_same_unit(xs, y, 7);
+                expect_same_unit(y, xs + (sh > 0 ? (1 << (sh - 1)) - 1 : 0), xs);  // just below a rounding tie
+                expect_same_unit(static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(xs)), 3, y);
+            }
+    const std::uint64_t seed = shade_test::seed("ShadeLighting.UnitOfMatchesReference");
+    std::uint64_t state = seed;
+    auto next = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<std::uint32_t>(state >> 32);
+    };
+    for (int i = 0; i < 1000000; ++i) {
+        // An interpolated unit normal (q2_14 << 16 plus a fraction), and an arbitrary int32 vector.
+        auto c = [&] { return static_cast<std::int32_t>((next() % 32769u) - 16384u) * 65536 + static_cast<std::int32_t>(next() & 0xFFFFu); };
+        expect_same_unit(c(), c(), c());
+        expect_same_unit(static_cast<std::int32_t>(next()), static_cast<std::int32_t>(next()), static_cast<std::int32_t>(next()) >> (next() & 31));
+    }
+}

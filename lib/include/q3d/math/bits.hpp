@@ -3,8 +3,20 @@
 // clz32(x): number of leading zero bits of x, 32 for x == 0 (defined, unlike __builtin_clz(0)).
 // GCC/Clang: one CLZ instruction on ARMv7-M / x86 (Cortex-M0 has none: a short libgcc call); other
 // compilers get a 5-step binary search. 32-bit operations only: per-pixel safe. Exact.
+// bit_length32(x): 32 - clz32(x), the number of bits of x (0 for 0). For x >= 2^28 (the sums of
+// squares and the interpolated normals of the per-pixel normalisation always are) three
+// comparisons, no CLZ: ARMv6-M has no CLZ instruction and libgcc's __clzsi2 costs ~20 instructions
+// plus the call. Below 2^28, clz32. Exact (tests/math: every 16-bit x, every bit boundary).
+// Q3D_MATH_HOT: forces a helper inline into the per-pixel loops that call it (GCC -Os keeps small
+// functions out of line, and a call costs a Cortex-M0 about as much as the work).
 #pragma once
 #include <cstdint>
+
+#if defined(__GNUC__)
+#define Q3D_MATH_HOT [[gnu::always_inline]] inline
+#else
+#define Q3D_MATH_HOT inline
+#endif
 
 namespace q3d {
 
@@ -21,6 +33,13 @@ namespace q3d {
     if ((x >> 31) == 0) { n += 1; }
     return n;
 #endif
+}
+
+[[nodiscard]] Q3D_MATH_HOT constexpr int bit_length32(std::uint32_t x) {
+    if (x >= (1u << 28))
+        return 29 + static_cast<int>(x >= (1u << 29)) + static_cast<int>(x >= (1u << 30)) +
+               static_cast<int>(x >= (1u << 31));
+    return 32 - clz32(x);
 }
 
 } // namespace q3d

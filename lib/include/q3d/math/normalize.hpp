@@ -28,24 +28,30 @@ namespace q3d {
 
 namespace detail {
 // c * 2^14 * m * 2^-shift, rounded, clamped to [-16384, 16384]; |c| <= 32767, shift in [15, 31].
-[[nodiscard]] constexpr q2_14 unit_component(std::int32_t c, scaled_u16 r) {
-    const int s = r.shift - 14;  // 1..17
-    const std::int32_t p = c * static_cast<std::int32_t>(r.m);  // |p| < 2^31
-    const std::int32_t v = (p >> s) + ((p >> (s - 1)) & 1);       // rounded, no overflow
+// Rounding as ((p >> (s - 1)) + 1) >> 1 = floor(p / 2^s) + the bit below the cut (round half up):
+// p + 1 cannot overflow (|p| <= 32767 * 65535 < 2^31 - 1 even for s = 1).
+[[nodiscard]] Q3D_MATH_HOT constexpr q2_14 unit_component(std::int32_t c, scaled_u16 r) {
+    const int s1 = r.shift - 15;                                   // s - 1 = 0..16
+    const std::int32_t p = c * static_cast<std::int32_t>(r.m);     // |p| < 2^31
+    const std::int32_t v = ((p >> s1) + 1) >> 1;                    // rounded, no overflow
     return q2_14::from_raw(static_cast<std::int16_t>(clamp_i32(v, -16384, 16384)));
 }
-} // namespace detail
 
-[[nodiscard]] inline vec3_n normalize_n(std::int32_t x, std::int32_t y, std::int32_t z) {
-    x = clamp_i32(x, -32767, 32767);
-    y = clamp_i32(y, -32767, 32767);
-    z = clamp_i32(z, -32767, 32767);
+// normalize_n of components already within +-32767, forced inline (Q3D_MATH_HOT): the per-pixel
+// evaluation's copy (shade/evaluate.hpp's unit_of), which knows when the clamp cannot act.
+[[nodiscard]] Q3D_MATH_HOT vec3_n normalize_n_unclamped(std::int32_t x, std::int32_t y, std::int32_t z) {
     // Each square < 2^30, so the sum < 3 * 2^30 fits uint32.
     const std::uint32_t s = static_cast<std::uint32_t>(x * x) + static_cast<std::uint32_t>(y * y) +
                             static_cast<std::uint32_t>(z * z);
     if (s == 0) return normal_default;
-    const scaled_u16 r = rsqrt32(s);
-    return {detail::unit_component(x, r), detail::unit_component(y, r), detail::unit_component(z, r)};
+    const scaled_u16 r = rsqrt32_inline(s);
+    return {unit_component(x, r), unit_component(y, r), unit_component(z, r)};
+}
+} // namespace detail
+
+[[nodiscard]] inline vec3_n normalize_n(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return detail::normalize_n_unclamped(clamp_i32(x, -32767, 32767), clamp_i32(y, -32767, 32767),
+                                         clamp_i32(z, -32767, 32767));
 }
 
 namespace detail {

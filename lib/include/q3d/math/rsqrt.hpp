@@ -11,7 +11,10 @@
 //   --exhaustive32; relative error < 2^-15.19), never more than 1 LSB from the correctly rounded
 //   mantissa. tests/math asserts it over every x in [1, 2^17], every 16-bit mantissa << 16 and a
 //   10^6 random sweep. Even powers of two are exact. rsqrt32(0) is defined as rsqrt32(1) (1.0).
-// Cost: per-pixel safe: one CLZ, one table read, 6 16x16->32 multiplies, shifts and adds.
+// Cost: per-pixel safe: one CLZ (a comparison instead for x >= 2^28, as the per-pixel
+//   normalisation's sums of squares are),
+//   one table read, 6 16x16->32 multiplies, shifts and adds. detail::rsqrt32_inline is the same
+//   function forced inline, for the per-pixel normalisation (normalize.hpp).
 #pragma once
 #include <cstdint>
 
@@ -27,19 +30,22 @@ namespace detail {
 extern const std::uint16_t rsqrt_table[256];
 } // namespace detail
 
-[[nodiscard]] inline scaled_u16 rsqrt32(std::uint32_t x) {
+namespace detail {
+// rsqrt32 itself, forced inline (the per-pixel normalisation calls it; Q3D_MATH_HOT, bits.hpp).
+[[nodiscard]] Q3D_MATH_HOT scaled_u16 rsqrt32_inline(std::uint32_t x) {
     x |= static_cast<std::uint32_t>(x == 0);
-    const int k = clz32(x) & ~1;                 // even
+    // clz32(x) & ~1 (even); x >= 2^28 has clz 0..3: one comparison, no CLZ (bits.hpp).
+    const int k = x >= (1u << 28) ? (x < (1u << 30) ? 2 : 0) : (clz32(x) & ~1);
     const std::uint32_t u = x << k;              // U = u / 2^30 in [1, 4)
     const std::uint32_t hi = u >> 31;            // 1 when U >= 2
     const std::uint32_t idx = ((u >> (23 + hi)) & 0x7Fu) | (hi << 7);
-    const std::uint32_t y0 = detail::rsqrt_table[idx];  // y0 / 2^16
+    const std::uint32_t y0 = rsqrt_table[idx];  // y0 / 2^16
     // U * y0 in Q.30 (~sqrt(U), < 2^31): u * y0 / 2^16 from two 16x16 products.
     const std::uint32_t uy = (u >> 16) * y0 + (((u & 0xFFFFu) * y0) >> 16);
     // U * y0^2 in Q.30 (~1): uy * y0 / 2^16, again split in halves.
     const std::uint32_t uyy = (uy >> 16) * y0 + (((uy & 0xFFFFu) * y0) >> 16);
     // e = (1 - U * y0^2) * 2^30, small: |e| <~ 2^22.
-    const std::int32_t e = detail::wrap_to<std::int32_t>(0x40000000u - uyy);
+    const std::int32_t e = wrap_to<std::int32_t>(0x40000000u - uyy);
     // y1 = y0 + y0 * e / 2^31, with 8 extra fraction bits (Q.24), then rounded to Q.16.
     const std::int32_t y0s = static_cast<std::int32_t>(y0);
     const std::int32_t y1 = (y0s << 8) + ((y0s * (e >> 8)) >> 15);
@@ -49,5 +55,8 @@ extern const std::uint16_t rsqrt_table[256];
     // 1/sqrt(x) = (m / 2^16) * 2^(k/2 - 15).
     return {m, 31 - (k >> 1) - static_cast<int>(carry)};
 }
+} // namespace detail
+
+[[nodiscard]] inline scaled_u16 rsqrt32(std::uint32_t x) { return detail::rsqrt32_inline(x); }
 
 } // namespace q3d

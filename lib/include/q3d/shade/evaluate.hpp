@@ -48,11 +48,29 @@ namespace detail {
 
 // The unit vector of an int32 vector of any magnitude: shifted so that its largest component fits
 // normalize_n's 15-bit input (keeping as many bits as that allows), then normalised. The zero vector
-// gives normal_default (+z). 32-bit, one CLZ.
+// gives normal_default (+z). 32-bit. This is normalize_n(shr_round32(c, s)) with
+// s = bit_length - 15, computed so that an interpolated normal costs no call and no CLZ (a Cortex-M0
+// has none): such a normal (q2_14 << 16) with |N| >= 0.44 has its largest component >= |N| / sqrt 3
+// >= 2^28, where bit_length32 is three comparisons, and its sum of squares is >= 2^28 after the
+// shift, where rsqrt32's is too. The rounding shift ((v >> (s - 1)) + 1) >> 1 equals
+// shr_round32(v, s) and cannot overflow (|v >> (s - 1)| < 2^16). normalize_n's clamp to +-32767
+// only acts when rounding carries the largest component to 2^15, i.e. when m >> (s - 1) >= 65535
+// (m, the OR of the |c|, bounds every |c| and rounding is monotone): only then is it applied.
 [[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
     const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
-    const int s = 32 - clz32(m) - 15;  // bit length above 15
-    return normalize_n(shr_round32(x, s), shr_round32(y, s), shr_round32(z, s));
+    const int s = bit_length32(m) - 15;  // bit length above 15
+    if (s > 0) {  // else |c| < 2^15 already: no shift, no clamp
+        const int s1 = s - 1;
+        x = ((x >> s1) + 1) >> 1;
+        y = ((y >> s1) + 1) >> 1;
+        z = ((z >> s1) + 1) >> 1;
+        if ((m >> s1) >= 65535u) {  // a component may have rounded to +-2^15
+            x = clamp_i32(x, -32767, 32767);
+            y = clamp_i32(y, -32767, 32767);
+            z = clamp_i32(z, -32767, 32767);
+        }
+    }
+    return q3d::detail::normalize_n_unclamped(x, y, z);
 }
 
 // max(0, a.b) in 2^-20 units (0..2^20) for the specular lookup.
