@@ -27,9 +27,16 @@ namespace q3d::shade {
 inline constexpr int max_segment_k = 8;  // segments of at most 256 pixels
 
 namespace detail {
-// a * b saturated at 2^63 (setup arithmetic).
+// a * b saturated at 2^63 (setup arithmetic). Both below 2^32 (the usual case): the product is
+// exact in 64 bits and is compared with the cap; else a > cap / b, the same test without overflow
+// (a > floor(cap / b) <=> a * b > cap), at the price of a 64-bit division (~500 instructions on a
+// Cortex-M0).
 [[nodiscard]] constexpr std::uint64_t sat_mul(std::uint64_t a, std::uint64_t b) {
     constexpr std::uint64_t cap = std::uint64_t(1) << 63;
+    if (((a | b) >> 32) == 0) {
+        const std::uint64_t p = a * b;
+        return p > cap ? cap : p;
+    }
     if (a == 0 || b == 0) return 0;
     return a > cap / b ? cap : a * b;
 }

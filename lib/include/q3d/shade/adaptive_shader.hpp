@@ -25,6 +25,7 @@
 // bits (256 = 1 LSB), the user's dial.
 #pragma once
 #include <cstdint>
+#include <utility>
 
 #include "q3d/geometry/vertex.hpp"
 #include "q3d/raster/span.hpp"
@@ -166,19 +167,21 @@ private:
     static constexpr std::uint64_t most(const std::uint64_t* a) {
         return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]);
     }
-    // Varyings [from, from + M) of s as a span of M varyings.
+    // Varyings [from, from + M) of s as a span of M varyings. Element by element (a fold), not a
+    // loop: GCC turns the loop into two memcpy calls, ~70 instructions a span on a Cortex-M0.
     template <int M, int NV>
     static span<M> slice(const span<NV>& s, int from) {
+        return slice_of<M>(s, from, std::make_integer_sequence<int, M>{});
+    }
+    template <int M, int NV, int... I>
+    static span<M> slice_of(const span<NV>& s, int from, std::integer_sequence<int, I...>) {
         span<M> r;
         r.y = s.y;
         r.x0 = s.x0;
         r.x1 = s.x1;
         r.z = s.z;
         r.dz = s.dz;
-        for (int i = 0; i < M; ++i) {
-            r.v[i] = s.v[from + i];
-            r.dv[i] = s.dv[from + i];
-        }
+        ((r.v[I] = s.v[from + I], r.dv[I] = s.dv[from + I]), ...);
         return r;
     }
     // Whether every vertex of a rasterized triangle is one of the mesh triangle's (not clipped).

@@ -79,8 +79,9 @@ namespace detail {
     return static_cast<std::uint32_t>(clamp_i32(d, 0, 1 << 20));
 }
 
+// Forced inline: out of line, its vec3_n arguments go through memory (a memcpy each on the M0).
 template <bool Specular, class Spec>
-constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3_n l, vec3_n h, const Spec& spec) {
+Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3_n l, vec3_n h, const Spec& spec) {
     const std::int32_t ndl_raw = dot_raw32(n, l);
     const std::uint32_t d = saturate_unit15(shr_round32(ndl_raw, 13));
     acc.r += (t.kd[0] * d) >> 7;

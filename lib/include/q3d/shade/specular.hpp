@@ -12,6 +12,7 @@
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/bits.hpp"
 #include "q3d/math/pow.hpp"
 
 namespace q3d::shade {
@@ -26,7 +27,8 @@ inline constexpr int max_specular_bits = 15;
 
 // t^n in 1.15 (0..32768) for t in 2^-20 units (0..2^20; above: saturated). Needs the table's bits in
 // 5..15 (prepare_specular checks it); a default-constructed table (bits 1) is never read this way.
-[[nodiscard]] constexpr std::uint32_t specular_lookup(const specular_table& tab, std::uint32_t t20) {
+// Forced inline (Q3D_MATH_HOT): it runs once per evaluated pixel and light.
+[[nodiscard]] Q3D_MATH_HOT constexpr std::uint32_t specular_lookup(const specular_table& tab, std::uint32_t t20) {
     t20 = t20 < (1u << 20) ? t20 : (1u << 20);
     const int s = 20 - tab.bits();
     const std::uint32_t last = (1u << tab.bits()) - 1u;
