@@ -427,3 +427,48 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlack) {
     std::printf("level (a) predicted / observed: <1: %d, 1-2: %d, 2-4: %d, 4-8: %d, 8-16: %d, >=16: %d\n", hist[0],
                 hist[1], hist[2], hist[3], hist[4], hist[5]);
 }
+
+// The bounds' 32-bit shortcuts (adaptive.hpp) against the 64-bit expressions they replace: every
+// 16-bit first operand against boundary second operands, the limits of each shortcut, and a seeded
+// random sweep of full-range operands (where the 64-bit fallback runs).
+TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
+    using namespace q3d::shade::detail;
+    const std::uint64_t bs[] = {1, 2, 3, 7, 16386, 65535, 65536, 0xFFFFFFFFu, 0x100000000ull, 0xFFFFFFFFFFFFull};
+    const std::uint32_t cs[] = {0, 1, 0x7FFF, 0x8000, 0x12345, (1u << 27) + 5, (1u << 29) - 1, 1u << 29, 0xFFFFFFFFu};
+    for (std::uint32_t a = 0; a <= 0xFFFFu; ++a) {
+        for (std::uint64_t b : bs) {
+            ASSERT_EQ(div_u64(a, b), a / b);
+            ASSERT_EQ(div_s64(-std::int64_t(a), std::int64_t(b)), -std::int64_t(a) / std::int64_t(b));
+            ASSERT_EQ(div_s64(std::int64_t(a) << 20, std::int64_t(b)), (std::int64_t(a) << 20) / std::int64_t(b));
+        }
+        for (std::uint32_t c : cs) ASSERT_EQ(mul_shr15(a, c), (std::uint64_t(a) * c) >> 15) << a << " " << c;
+        ASSERT_EQ(diffuse_curvature(a), (std::uint64_t(a) * 37) / 32);
+    }
+    for (std::uint32_t a : {0x1FFFFu, 0x20000u, 0xFFFFFFFFu}) {
+        ASSERT_EQ(diffuse_curvature(a), (std::uint64_t(a) * 37) / 32);
+        for (std::uint32_t c : cs) ASSERT_EQ(mul_shr15(a, c), (std::uint64_t(a) * c) >> 15);
+    }
+    EXPECT_EQ(div_s64(INT64_MIN, 3), INT64_MIN / 3);
+    EXPECT_EQ(div_s64(INT64_MAX, 1), INT64_MAX);
+    std::mt19937_64 rng(shade_test::seed("BoundShortcutsMatch64Bit"));
+    for (int i = 0; i < 200000; ++i) {
+        const int sa = int(rng() % 64), sb = int(rng() % 63);
+        const std::uint64_t a = rng() >> sa, b = (rng() >> sb) | 1u;
+        ASSERT_EQ(div_u64(a, b), a / b);
+        const std::int64_t s = std::int64_t(a >> 1) * ((rng() & 1) ? -1 : 1);
+        ASSERT_EQ(div_s64(s, std::int64_t(b >> 1) + 1), s / (std::int64_t(b >> 1) + 1));
+        const std::uint32_t x = std::uint32_t(rng() >> (32 + rng() % 32)), y = std::uint32_t(rng() >> (32 + rng() % 32));
+        ASSERT_EQ(mul_shr15(x, y), (std::uint64_t(x) * y) >> 15);
+        std::int32_t p[3], q[3];
+        for (int c = 0; c < 3; ++c) {
+            const int sh = int(rng() % 17) + 14;  // differences around 2^15 and far above (< 2^31)
+            p[c] = std::int32_t(std::int64_t(rng() % (2u << sh)) - (1 << sh));
+            q[c] = std::int32_t(std::int64_t(rng() % (2u << sh)) - (1 << sh));
+        }
+        std::int64_t want = 0;
+        for (int c = 0; c < 3; ++c) want += std::int64_t(p[c] - q[c]) * (p[c] - q[c]);
+        ASSERT_EQ(dist2(p, q), std::uint64_t(want));
+    }
+    const std::int32_t u[3] = {16384, -16384, 16384}, v[3] = {-16384, 16384, -16384};
+    EXPECT_EQ(dist2(u, v), 3ull << 30);
+}

@@ -17,6 +17,7 @@
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/clamp.hpp"
 #include "q3d/math/isqrt.hpp"
 #include "q3d/math/pow.hpp"
 #include "q3d/math/rsqrt.hpp"
@@ -27,6 +28,29 @@ namespace q3d::shade {
 inline constexpr int max_segment_k = 8;  // segments of at most 256 pixels
 
 namespace detail {
+// kd * 37 / 32 (the diffuse curvature weight of a light term, 8.8), truncated: in 32 bits for the
+// terms setup makes (kd <= 65280 < 2^17, so kd * 37 < 2^23), the same value as in 64.
+[[nodiscard]] constexpr std::uint64_t diffuse_curvature(std::uint32_t kd) {
+    return kd < (1u << 17) ? std::uint64_t((kd * 37u) / 32u) : (std::uint64_t(kd) * 37u) / 32u;
+}
+
+// floor(a * b / 2^15), exact: from two 32-bit products when a < 2^17 and b < 2^29
+// (a * (b >> 15) < 2^31, a * (b & 0x7FFF) < 2^32; floor((a bh 2^15 + a bl) / 2^15) = a bh + floor(a bl
+// / 2^15)), else one 64-bit product (the Cortex-M0 has no 32x32->64 multiply: a libgcc call).
+[[nodiscard]] constexpr std::uint64_t mul_shr15(std::uint32_t a, std::uint32_t b) {
+    if (a < (1u << 17) && b < (1u << 29)) return std::uint64_t(a * (b >> 15)) + ((a * (b & 0x7FFFu)) >> 15);
+    return (std::uint64_t(a) * b) >> 15;
+}
+
+// |a - b|^2 of two int32 vectors (each difference taken in int32, as callers did), in 32 bits when
+// every |difference| <= 2^15 (unit q2_14 normals: the sum is then <= 3 * 2^30 < 2^32), else 64.
+[[nodiscard]] constexpr std::uint64_t dist2(const std::int32_t* a, const std::int32_t* b) {
+    const std::int32_t dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    const std::uint32_t ax = abs_u32(dx), ay = abs_u32(dy), az = abs_u32(dz);
+    if (ax <= 32768u && ay <= 32768u && az <= 32768u) return ax * ax + ay * ay + az * az;
+    return std::uint64_t(std::int64_t(dx) * dx + std::int64_t(dy) * dy + std::int64_t(dz) * dz);
+}
+
 // a * b saturated at 2^63 (setup arithmetic). Both below 2^32 (the usual case): the product is
 // exact in 64 bits and is compared with the cap; else a > cap / b, the same test without overflow
 // (a > floor(cap / b) <=> a * b > cap), at the price of a 64-bit division (~500 instructions on a
@@ -39,6 +63,18 @@ namespace detail {
     }
     if (a == 0 || b == 0) return 0;
     return a > cap / b ? cap : a * b;
+}
+
+// a / b (b > 0) for the bounds' 64-bit values, by a 32-bit division when both fit 32 bits: the same
+// quotient (a 64-bit division costs a Cortex-M0 ~500 instructions, a 32-bit one ~50). The cone
+// and turn-rate quotients always fit: |n_i . m| <= |n_i| |m| < 3 * 16386^2 < 2^30 (Cauchy-Schwarz).
+[[nodiscard]] constexpr std::uint64_t div_u64(std::uint64_t a, std::uint64_t b) {
+    return ((a | b) >> 32) == 0 ? std::uint64_t(std::uint32_t(a) / std::uint32_t(b)) : a / b;
+}
+// a / b truncated toward zero (as C++'s /), b > 0: the magnitudes through div_u64.
+[[nodiscard]] constexpr std::int64_t div_s64(std::int64_t a, std::int64_t b) {
+    const std::uint64_t q = div_u64(a < 0 ? 0 - std::uint64_t(a) : std::uint64_t(a), std::uint64_t(b));
+    return a < 0 ? static_cast<std::int64_t>(0 - q) : static_cast<std::int64_t>(q);
 }
 } // namespace detail
 
@@ -125,10 +161,10 @@ namespace detail {
     lo = along(n1) < lo ? along(n1) : lo;
     lo = along(n2) < lo ? along(n2) : lo;
     if (lo <= 0) return 1u << 16;
-    const std::uint64_t nmin = std::uint64_t(lo) / mlen;  // q2_14 units, <= 16384
+    const std::uint64_t nmin = detail::div_u64(std::uint64_t(lo), mlen);  // q2_14 units, <= 16384
     if (nmin == 0) return 1u << 16;
     const std::uint64_t d = length3(dn[0], dn[1], dn[2]);  // 2^-30 units
-    const std::uint64_t w = d / nmin;                      // (d/2^30)/(nmin/2^14) in 2^-16 units
+    const std::uint64_t w = detail::div_u64(d, nmin);      // (d/2^30)/(nmin/2^14) in 2^-16 units
     return w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w);
 }
 
@@ -136,7 +172,7 @@ namespace detail {
 // surface point moves by dp per pixel (position units << 16), 2^-16 rad/pixel, saturated at 2^16.
 [[nodiscard]] inline std::uint32_t point_turn_rate(const std::int32_t dp[3], std::uint64_t dist_min) {
     if (dist_min == 0) return 1u << 16;
-    const std::uint64_t w = length3(dp[0], dp[1], dp[2]) / dist_min;
+    const std::uint64_t w = detail::div_u64(length3(dp[0], dp[1], dp[2]), dist_min);
     return w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w);
 }
 
@@ -161,8 +197,8 @@ struct normal_cone {
     c.mlen = length3(c.m[0], c.m[1], c.m[2]);
     if (c.mlen == 0) return c;
     auto along = [&](const std::int32_t n[3]) {
-        return (std::int64_t(n[0]) * c.m[0] + std::int64_t(n[1]) * c.m[1] + std::int64_t(n[2]) * c.m[2]) /
-               std::int64_t(c.mlen);
+        return detail::div_s64(std::int64_t(n[0]) * c.m[0] + std::int64_t(n[1]) * c.m[1] + std::int64_t(n[2]) * c.m[2],
+                               std::int64_t(c.mlen));
     };
     std::int64_t lo = along(n0);
     lo = along(n1) < lo ? along(n1) : lo;
@@ -188,8 +224,8 @@ struct dot_range {
     const std::int64_t cr = (c.cos_r * cd - c.sin_r * sd) / 16384;                    // cos(r + delta)
     const std::int64_t sr = c.sin_r + (c.cos_r * sd) / 16384 + 1;  // >= sin(r + delta): hi up, lo down
     if (cr <= 0) return r;  // the widened cone reaches past 90 degrees: no useful bound
-    const std::int64_t cc = (std::int64_t(u.x.raw()) * c.m[0] + std::int64_t(u.y.raw()) * c.m[1] +
-                             std::int64_t(u.z.raw()) * c.m[2]) / std::int64_t(c.mlen);
+    const std::int64_t cc = detail::div_s64(std::int64_t(u.x.raw()) * c.m[0] + std::int64_t(u.y.raw()) * c.m[1] +
+                                                std::int64_t(u.z.raw()) * c.m[2], std::int64_t(c.mlen));
     const std::int64_t sc = sin_of_cos14(cc > 16384 ? 16384 : (cc < -16384 ? -16384 : cc));
     // +-2: the truncating divisions above (the bounds must hold, not be nearest).
     r.hi = cc >= cr ? 16384 : (cc * cr + sc * sr) / 16384 + 2;  // u inside the cone: the maximum is 1
@@ -366,8 +402,8 @@ template <int MaxLights>
             hi = d > hi ? d : hi;
         }
         dot_range r;
-        r.hi = hi >= 0 ? (hi + nmin - 1) / nmin + 1 : hi / 16386 + 1;
-        r.lo = lo >= 0 ? lo / 16386 - 1 : lo / nmin - 1;
+        r.hi = hi >= 0 ? detail::div_s64(hi + nmin - 1, nmin) + 1 : detail::div_s64(hi, 16386) + 1;
+        r.lo = lo >= 0 ? detail::div_s64(lo, 16386) - 1 : detail::div_s64(lo, nmin) - 1;
         r.hi = r.hi > 16384 ? 16384 : r.hi;
         r.lo = r.lo < -16384 ? -16384 : r.lo;
         return r;

@@ -230,13 +230,13 @@ private:
                 }
             }
             if (hi <= 0) continue;  // unlit at every vertex: unlit everywhere
-            for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.kd[c]) * 37) / 32;
+            for (int c = 0; c < 3; ++c) w2lo[c] += detail::diffuse_curvature(t.kd[c]);
             if (lo < 0)  // the terminator crosses: a kink
                 for (int c = 0; c < 3; ++c) w1lo[c] += t.kd[c];
             if constexpr (spec_lo) {
                 const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
                 if (h > 0)
-                    for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.ks[c]) * spec_curvature_lo_[bin]) >> 15;
+                    for (int c = 0; c < 3; ++c) w2lo[c] += detail::mul_shr15(t.ks[c], spec_curvature_lo_[bin]);
             }
         }
         if constexpr ((Features & feature_point_lights) != 0) {
@@ -254,7 +254,7 @@ private:
                     dark = dark || d < 0;
                 }
                 if (!lit) continue;
-                for (int c = 0; c < 3; ++c) w2lo[c] += (std::uint64_t(t.kd[c]) * 37) / 32;
+                for (int c = 0; c < 3; ++c) w2lo[c] += detail::diffuse_curvature(t.kd[c]);
                 if (dark)
                     for (int c = 0; c < 3; ++c) w1lo[c] += t.kd[c];
             }
@@ -289,13 +289,12 @@ private:
             if (hi <= 0) continue;
             const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
             for (int c = 0; c < 3; ++c)
-                w2[c] += (std::uint64_t(t.kd[c]) * 37) / 32 + (spec && h > 0 ? (std::uint64_t(t.ks[c]) * spec_curvature_lo_[bin]) >> 15 : 0);
+                w2[c] += detail::diffuse_curvature(t.kd[c]) + (spec && h > 0 ? detail::mul_shr15(t.ks[c], spec_curvature_lo_[bin]) : 0);
         }
         std::uint64_t d2 = 0;  // max |n_i - n_j|^2, 2.28
         for (int i = 0; i < 3; ++i)
             for (int j = i + 1; j < 3; ++j) {
-                const std::int64_t dx = n[i][0] - n[j][0], dy = n[i][1] - n[j][1], dz = n[i][2] - n[j][2];
-                const std::uint64_t d = std::uint64_t(dx * dx + dy * dy + dz * dz);
+                const std::uint64_t d = detail::dist2(n[i], n[j]);
                 d2 = d > d2 ? d : d2;
             }
         // W2 * d2 / 2^28 / 6 > budget (8.8 LSB both).

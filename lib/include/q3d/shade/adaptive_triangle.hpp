@@ -38,7 +38,7 @@ namespace detail {
 // that distance turns over the triangle); 16384 (a radian: no bound) when the point is that close.
 [[nodiscard]] inline std::int64_t turn_q14(std::uint64_t radius, std::uint64_t dist) {
     if (dist <= radius + 1) return 16384;
-    const std::uint64_t d = (radius * 16384) / (dist - radius);
+    const std::uint64_t d = div_u64(radius * 16384, dist - radius);
     return d >= 16384 ? 16384 : std::int64_t(d);
 }
 [[nodiscard]] constexpr std::uint32_t channel_max(const std::uint32_t c[3]) {
