@@ -6,6 +6,8 @@
 #pragma once
 #include <cstdint>
 
+#include "q3d/math/bits.hpp"
+
 namespace q3d::shade {
 
 inline constexpr int intensity_frac_bits = 16;
@@ -25,8 +27,10 @@ struct rgb_intensity {
     return (v + (1u << (intensity_frac_bits - 1))) >> intensity_frac_bits;
 }
 
+// Forced inline (Q3D_MATH_HOT, math/bits.hpp): once per written pixel, and a call costs a Cortex-M0
+// about what the packing does.
 template <class Format>
-[[nodiscard]] constexpr Format pack(const rgb_intensity& i) {
+[[nodiscard]] Q3D_MATH_HOT constexpr Format pack(const rgb_intensity& i) {
     return Format::from_rgb8(channel_of(i.r), channel_of(i.g), channel_of(i.b));
 }
 
