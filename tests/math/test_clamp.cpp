@@ -50,3 +50,15 @@ TEST(Bits, BitLength32) {
         ASSERT_EQ(bit_length32(std::uint32_t(x)), 32 - clz32(std::uint32_t(x))) << x;
     EXPECT_EQ(bit_length32(0xFFFFFFFFu), 32);
 }
+
+// The CLZ-free path of CPUs without CLZ (Cortex-M0), tested here on every host: every x >= 2^28 in
+// steps, every top-nibble boundary and its neighbours.
+TEST(Bits, BitLengthTop) {
+    for (std::uint64_t x = 1u << 28; x <= 0xFFFFFFFFu; x += 4099u)
+        ASSERT_EQ(detail::bit_length_top(std::uint32_t(x)), 32 - clz32(std::uint32_t(x))) << x;
+    for (std::uint32_t t = 1; t < 16; ++t)
+        for (std::uint32_t x : {t << 28, (t << 28) - 1u, (t << 28) + 1u, (t << 28) | 0x0FFFFFFFu})
+            if (x >= (1u << 28)) {
+                ASSERT_EQ(detail::bit_length_top(x), 32 - clz32(x)) << x;
+            }
+}

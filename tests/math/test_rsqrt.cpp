@@ -91,13 +91,18 @@ void expect_same_rsqrt(std::uint32_t x) {
 }
 } // namespace
 
-// Bit identity with the CLZ formulation: every x <= 2^17, every 16-bit mantissa in both octaves at
+// Bit identity with the CLZ formulation (the comparison shift runs on CPUs without CLZ; tested
+// directly too): every x <= 2^17, every 16-bit mantissa in both octaves at
 // each even shift around 2^28 and 2^30 (where the comparison picks the shift), and a random sweep.
 TEST(Rsqrt, ComparisonShiftMatchesClz) {
     for (std::uint32_t x = 0; x <= (1u << 17); ++x) expect_same_rsqrt(x);
     for (std::uint32_t m = 0; m <= 0xFFFFu; ++m)
         for (int sh : {12, 13, 14, 15, 16})
             for (std::uint32_t low : {0u, 1u, (1u << sh) - 1u}) expect_same_rsqrt((m << sh) | low);
+    for (std::uint64_t x = 1u << 28; x <= 0xFFFFFFFFu; x += 65537u)  // the CLZ-free shift itself
+        ASSERT_EQ(detail::rsqrt_shift_top(std::uint32_t(x)), clz32(std::uint32_t(x)) & ~1) << x;
+    for (std::uint32_t x : {1u << 28, (1u << 30) - 1u, 1u << 30, 0xFFFFFFFFu})
+        ASSERT_EQ(detail::rsqrt_shift_top(x), clz32(x) & ~1) << x;
     std::uint64_t state = sweep_seed("Rsqrt.ComparisonShiftMatchesClz");
     for (int i = 0; i < 1000000; ++i) {
         state = state * 6364136223846793005ull + 1442695040888963407ull;

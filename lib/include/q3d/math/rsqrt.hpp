@@ -11,10 +11,9 @@
 //   --exhaustive32; relative error < 2^-15.19), never more than 1 LSB from the correctly rounded
 //   mantissa. tests/math asserts it over every x in [1, 2^17], every 16-bit mantissa << 16 and a
 //   10^6 random sweep. Even powers of two are exact. rsqrt32(0) is defined as rsqrt32(1) (1.0).
-// Cost: per-pixel safe: one CLZ (a comparison instead for x >= 2^28, as the per-pixel
-//   normalisation's sums of squares are),
-//   one table read, 6 16x16->32 multiplies, shifts and adds. detail::rsqrt32_inline is the same
-//   function forced inline, for the per-pixel normalisation (normalize.hpp).
+// Cost: per-pixel safe: one CLZ (without a CLZ instruction and for x >= 2^28, as the per-pixel
+//   normalisation's sums of squares are, a comparison instead), one table read, 6 16x16->32 multiplies, shifts and adds.
+//   detail::rsqrt32_inline is the same function forced inline, for the per-pixel normalisation.
 #pragma once
 #include <cstdint>
 
@@ -31,11 +30,14 @@ extern const std::uint16_t rsqrt_table[256];
 } // namespace detail
 
 namespace detail {
+// rsqrt32's even normalising shift clz32(x) & ~1 for an x >= 2^28 (clz 0..3) without CLZ.
+[[nodiscard]] Q3D_MATH_HOT constexpr int rsqrt_shift_top(std::uint32_t x) { return x < (1u << 30) ? 2 : 0; }
+
 // rsqrt32 itself, forced inline (the per-pixel normalisation calls it; Q3D_MATH_HOT, bits.hpp).
 [[nodiscard]] Q3D_MATH_HOT scaled_u16 rsqrt32_inline(std::uint32_t x) {
     x |= static_cast<std::uint32_t>(x == 0);
     // clz32(x) & ~1 (even); x >= 2^28 has clz 0..3: one comparison, no CLZ (bits.hpp).
-    const int k = x >= (1u << 28) ? (x < (1u << 30) ? 2 : 0) : (clz32(x) & ~1);
+    const int k = !clz_instruction && x >= (1u << 28) ? rsqrt_shift_top(x) : (clz32(x) & ~1);
     const std::uint32_t u = x << k;              // U = u / 2^30 in [1, 4)
     const std::uint32_t hi = u >> 31;            // 1 when U >= 2
     const std::uint32_t idx = ((u >> (23 + hi)) & 0x7Fu) | (hi << 7);
