@@ -73,6 +73,16 @@ namespace detail {
     return q3d::detail::normalize_n_unclamped(x, y, z);
 }
 
+// unit_of for the light, view and half vectors of point lights and a local viewer: one out-of-line
+// copy (a call per vector), so that each feature set's kernels do not carry up to three inlined
+// copies of the normalisation (m0bench_all_features' code: ./build.sh m0-bench, m0-sizes.md).
+#if defined(__GNUC__)
+[[gnu::noinline]]
+#endif
+[[nodiscard]] inline vec3_n unit_of_vector(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return unit_of(x, y, z);
+}
+
 // max(0, a.b) in 2^-20 units (0..2^20) for the specular lookup.
 [[nodiscard]] constexpr std::uint32_t clamped_dot20(vec3_n a, vec3_n b) {
     const std::int32_t d = shr_round32(dot_raw32(a, b), 8);
@@ -114,7 +124,7 @@ template <unsigned Features, int MaxLights, class Spec>
     constexpr bool local_viewer = (Features & feature_local_viewer) != 0;
     rgb_intensity acc{lt.ambient[0], lt.ambient[1], lt.ambient[2]};
     vec3_n v = normal_default;  // towards the viewer: +z at infinity
-    if constexpr (local_viewer) v = detail::unit_of(-p[0], -p[1], -p[2]);
+    if constexpr (local_viewer) v = detail::unit_of_vector(-p[0], -p[1], -p[2]);
     if constexpr ((Features & feature_two_sided) != 0) {
         const std::int16_t sign = dot_raw32(n, v) < 0 ? -1 : 1;  // seen from the back: light the back
         n = {q2_14::from_raw(static_cast<std::int16_t>(n.x.raw() * sign)),
@@ -125,7 +135,7 @@ template <unsigned Features, int MaxLights, class Spec>
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;
         if constexpr (specular && local_viewer)
-            h = detail::unit_of(std::int32_t(t.l.x.raw()) + v.x.raw(), std::int32_t(t.l.y.raw()) + v.y.raw(),
+            h = detail::unit_of_vector(std::int32_t(t.l.x.raw()) + v.x.raw(), std::int32_t(t.l.y.raw()) + v.y.raw(),
                                 std::int32_t(t.l.z.raw()) + v.z.raw());
         detail::add_light<specular>(acc, t, n, t.l, h, spec);
     }
@@ -135,11 +145,11 @@ template <unsigned Features, int MaxLights, class Spec>
         const int far = ((abs_u32(p[0]) | abs_u32(p[1]) | abs_u32(p[2])) >> 30) != 0 ? 1 : 0;
         for (int i = 0; i < lt.point_count; ++i) {
             const light_term& t = lt.point[i];
-            const vec3_n l = detail::unit_of((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
+            const vec3_n l = detail::unit_of_vector((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
                                              (t.p[2] >> far) - (p[2] >> far));
             vec3_n h{};
             if constexpr (specular)
-                h = detail::unit_of(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),
+                h = detail::unit_of_vector(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),
                                     std::int32_t(l.z.raw()) + v.z.raw());
             detail::add_light<specular>(acc, t, n, l, h, spec);
         }
