@@ -48,11 +48,39 @@ namespace detail {
 
 // The unit vector of an int32 vector of any magnitude: shifted so that its largest component fits
 // normalize_n's 15-bit input (keeping as many bits as that allows), then normalised. The zero vector
-// gives normal_default (+z). 32-bit, one CLZ.
+// gives normal_default (+z). 32-bit. This is normalize_n(shr_round32(c, s)) with
+// s = bit_length - 15, computed so that an interpolated normal costs no call and no CLZ (a Cortex-M0
+// has none): such a normal (q2_14 << 16) with |N| >= 0.44 has its largest component >= |N| / sqrt 3
+// >= 2^28, where bit_length32 is three comparisons, and its sum of squares is >= 2^28 after the
+// shift, where rsqrt32's is too. The rounding shift ((v >> (s - 1)) + 1) >> 1 equals
+// shr_round32(v, s) and cannot overflow (|v >> (s - 1)| < 2^16). normalize_n's clamp to +-32767
+// only acts when rounding carries the largest component to 2^15, i.e. when m >> (s - 1) >= 65535
+// (m, the OR of the |c|, bounds every |c| and rounding is monotone): only then is it applied.
 [[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
     const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
-    const int s = 32 - clz32(m) - 15;  // bit length above 15
-    return normalize_n(shr_round32(x, s), shr_round32(y, s), shr_round32(z, s));
+    const int s = bit_length32(m) - 15;  // bit length above 15
+    if (s > 0) {  // else |c| < 2^15 already: no shift, no clamp
+        const int s1 = s - 1;
+        x = ((x >> s1) + 1) >> 1;
+        y = ((y >> s1) + 1) >> 1;
+        z = ((z >> s1) + 1) >> 1;
+        if ((m >> s1) >= 65535u) {  // a component may have rounded to +-2^15
+            x = clamp_i32(x, -32767, 32767);
+            y = clamp_i32(y, -32767, 32767);
+            z = clamp_i32(z, -32767, 32767);
+        }
+    }
+    return q3d::detail::normalize_n_unclamped(x, y, z);
+}
+
+// unit_of for the light, view and half vectors of point lights and a local viewer: one out-of-line
+// copy (a call per vector), so that each feature set's kernels do not carry up to three inlined
+// copies of the normalisation (m0bench_all_features' code: ./build.sh m0-bench, m0-sizes.md).
+#if defined(__GNUC__)
+[[gnu::noinline]]
+#endif
+[[nodiscard]] inline vec3_n unit_of_vector(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return unit_of(x, y, z);
 }
 
 // max(0, a.b) in 2^-20 units (0..2^20) for the specular lookup.
@@ -61,8 +89,9 @@ namespace detail {
     return static_cast<std::uint32_t>(clamp_i32(d, 0, 1 << 20));
 }
 
+// Forced inline: out of line, its vec3_n arguments go through memory (a memcpy each on the M0).
 template <bool Specular, class Spec>
-constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3_n l, vec3_n h, const Spec& spec) {
+Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3_n l, vec3_n h, const Spec& spec) {
     const std::int32_t ndl_raw = dot_raw32(n, l);
     const std::uint32_t d = saturate_unit15(shr_round32(ndl_raw, 13));
     acc.r += (t.kd[0] * d) >> 7;
@@ -95,7 +124,7 @@ template <unsigned Features, int MaxLights, class Spec>
     constexpr bool local_viewer = (Features & feature_local_viewer) != 0;
     rgb_intensity acc{lt.ambient[0], lt.ambient[1], lt.ambient[2]};
     vec3_n v = normal_default;  // towards the viewer: +z at infinity
-    if constexpr (local_viewer) v = detail::unit_of(-p[0], -p[1], -p[2]);
+    if constexpr (local_viewer) v = detail::unit_of_vector(-p[0], -p[1], -p[2]);
     if constexpr ((Features & feature_two_sided) != 0) {
         const std::int16_t sign = dot_raw32(n, v) < 0 ? -1 : 1;  // seen from the back: light the back
         n = {q2_14::from_raw(static_cast<std::int16_t>(n.x.raw() * sign)),
@@ -106,7 +135,7 @@ template <unsigned Features, int MaxLights, class Spec>
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;
         if constexpr (specular && local_viewer)
-            h = detail::unit_of(std::int32_t(t.l.x.raw()) + v.x.raw(), std::int32_t(t.l.y.raw()) + v.y.raw(),
+            h = detail::unit_of_vector(std::int32_t(t.l.x.raw()) + v.x.raw(), std::int32_t(t.l.y.raw()) + v.y.raw(),
                                 std::int32_t(t.l.z.raw()) + v.z.raw());
         detail::add_light<specular>(acc, t, n, t.l, h, spec);
     }
@@ -116,11 +145,11 @@ template <unsigned Features, int MaxLights, class Spec>
         const int far = ((abs_u32(p[0]) | abs_u32(p[1]) | abs_u32(p[2])) >> 30) != 0 ? 1 : 0;
         for (int i = 0; i < lt.point_count; ++i) {
             const light_term& t = lt.point[i];
-            const vec3_n l = detail::unit_of((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
+            const vec3_n l = detail::unit_of_vector((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
                                              (t.p[2] >> far) - (p[2] >> far));
             vec3_n h{};
             if constexpr (specular)
-                h = detail::unit_of(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),
+                h = detail::unit_of_vector(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),
                                     std::int32_t(l.z.raw()) + v.z.raw());
             detail::add_light<specular>(acc, t, n, l, h, spec);
         }
