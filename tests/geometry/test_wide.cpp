@@ -91,7 +91,7 @@ TEST(GeometryWide, SplitRoundedRowIsTheWideRow) {
     for (const std::int32_t a : edges32)
         for (const std::int16_t b : edges16)
             for (const std::int32_t t : {INT32_MIN, -1, 0, 1, 8192, INT32_MAX}) {
-                const std::int32_t row[3] = {a, a, a}, row1[3] = {a, 0, -a};
+                const std::int32_t row[3] = {a, a, a}, row1[3] = {a, 0, a == INT32_MIN ? INT32_MAX : -a};  // -INT32_MIN overflows
                 const std::int16_t p[3] = {b, b, b};
                 ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << a << " " << b << " " << t;
                 ASSERT_EQ(geo::dot_32x16_q14_split(row1, p, t), row_q14_wide(row1, p, t)) << a << " " << b << " " << t;
