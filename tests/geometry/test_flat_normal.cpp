@@ -1,9 +1,8 @@
 // Flat shading's face normal (shade/flat.hpp): face_cross and face_unit_normal, the 32-bit forms,
-// against the 64-bit computation they replace (the cross product in int64 with the same halvings,
+// against the 64-bit computations (face_cross_wide: the cross product in int64 with the halvings,
 // then math/normalize.hpp's normalize): equal on boundary sets and a seeded sweep.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <random>
@@ -15,29 +14,6 @@
 using namespace q3d;
 
 namespace {
-
-// The cross product as face_intensity computed it before the 32-bit path.
-void cross_wide(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
-    std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
-                          std::int64_t(b.z.raw()) - a.z.raw()};
-    std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
-                          std::int64_t(c.z.raw()) - a.z.raw()};
-    std::int64_t em = 0;
-    for (int k = 0; k < 3; ++k) em = std::max({em, e1[k] < 0 ? -e1[k] : e1[k], e2[k] < 0 ? -e2[k] : e2[k]});
-    for (; em >= (std::int64_t(1) << 31); em /= 2)
-        for (int k = 0; k < 3; ++k) {
-            e1[k] /= 2;
-            e2[k] /= 2;
-        }
-    std::int64_t n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    std::int64_t mx = 0;
-    for (std::int64_t v : n) mx = std::max(mx, v < 0 ? -v : v);
-    while (mx >= (std::int64_t(1) << 30)) {
-        for (std::int64_t& v : n) v /= 2;
-        mx /= 2;
-    }
-    for (int k = 0; k < 3; ++k) out[k] = static_cast<std::int32_t>(n[k]);
-}
 
 void same_normal(const std::int32_t n[3]) {
     const vec3_n a = shade::face_unit_normal(n);
@@ -75,7 +51,7 @@ TEST(GeometryFlatNormal, CrossProductEqualsTheWideOne) {
     const auto same = [](const vec3_16& a, const vec3_16& b, const vec3_16& c) {
         std::int32_t x[3], y[3];
         shade::face_cross(a, b, c, x);
-        cross_wide(a, b, c, y);
+        shade::detail::face_cross_wide(a, b, c, y);  // the 64-bit definition
         for (int k = 0; k < 3; ++k) ASSERT_EQ(x[k], y[k]) << k;
     };
     const auto q = [](std::int32_t v) { return q16_16::from_raw(v); };

@@ -111,10 +111,25 @@ struct dot_parts_32x16 {
     }
 }
 
+// `steps` bits of restoring division by d: each step doubles the remainder r (r < d < 2^31, so 2r
+// fits uint32) and appends the next quotient bit to q. The loop of depth_ratio_split and
+// unit_fraction14_split.
+constexpr void restoring_steps(std::uint32_t& q, std::uint32_t& r, std::uint32_t d, int steps) {
+    for (int i = 0; i < steps; ++i) {
+        r <<= 1;
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+}
+
 // round_half_up_div(z * 65535, w) for 0 <= z <= w, w > 0 (a vertex between the near and far planes)
 // from 32-bit operations only: z * 2^16 = q * w + r by two 8-bit digits of 32-bit division when
 // w < 2^24, else 16 steps of restoring division (r < w < 2^31, so 2r fits uint32), then
-// z * 65535 + w/2 = q * w + (r + w/2 - z), whose last term lies in (-w, 1.5w): one correction of -1, 0 or +1. Exact (tests/geometry/test_wide.cpp against the 64-bit division).
+// z * 65535 + w/2 = q * w + (r + w/2 - z), whose last term lies in (-w, 1.5w): one correction of
+// -1, 0 or +1. Exact (tests/geometry/test_wide.cpp against the 64-bit division).
 [[nodiscard]] constexpr std::int32_t depth_ratio_split(std::int32_t z, std::int32_t w) {
     if (z >= w) return 65535;
     const std::uint32_t d = static_cast<std::uint32_t>(w);
@@ -128,14 +143,7 @@ struct dot_parts_32x16 {
             r = n % d;
         }
     } else {
-        for (int i = 0; i < 16; ++i) {
-            r <<= 1;
-            q <<= 1;
-            if (r >= d) {
-                r -= d;
-                q |= 1u;
-            }
-        }
+        restoring_steps(q, r, d, 16);
     }
     const std::int64_t t = std::int64_t(r) + w / 2 - z;
     return static_cast<std::int32_t>(q) + (t >= w ? 1 : (t < 0 ? -1 : 0));
@@ -239,14 +247,7 @@ struct squares_parts {
 [[nodiscard]] constexpr std::uint32_t unit_fraction14_split(std::uint32_t n, std::uint32_t d) {
     std::uint32_t q = n >= d ? 1u : 0u;
     std::uint32_t r = n - q * d;
-    for (int i = 0; i < 14; ++i) {
-        r <<= 1;
-        q <<= 1;
-        if (r >= d) {
-            r -= d;
-            q |= 1u;
-        }
-    }
+    restoring_steps(q, r, d, 14);
     return q + (r >= d - r ? 1u : 0u);
 }
 

@@ -30,30 +30,9 @@ namespace detail {
 // |v| < 2^(bits-1) as one unsigned compare of the biased value (for an OR of several).
 [[nodiscard]] constexpr std::uint32_t biased30(std::int32_t v) { return static_cast<std::uint32_t>(v) + (1u << 30); }
 [[nodiscard]] constexpr std::uint32_t biased15(std::int32_t v) { return static_cast<std::uint32_t>(v) + (1u << 15); }
-} // namespace detail
-
-inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
-    // Every coordinate in [-2^30, 2^30): the edges fit int32; every edge in [-2^15, 2^15): products
-    // within [-(2^30 - 2^15), 2^30], cross product within +-(2^31 - 2^15): all int32, and no halving
-    // of the edges (that needs 2^31). The same values as the 64-bit path below.
-    const std::int32_t p[9] = {a.x.raw(), a.y.raw(), a.z.raw(), b.x.raw(), b.y.raw(), b.z.raw(),
-                               c.x.raw(), c.y.raw(), c.z.raw()};
-    std::uint32_t coords = 0;
-    for (const std::int32_t v : p) coords |= detail::biased30(v);
-    if (coords < (1u << 31)) {
-        const std::int32_t u[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]}, v[3] = {p[6] - p[0], p[7] - p[1], p[8] - p[2]};
-        std::uint32_t edges = 0;
-        for (int k = 0; k < 3; ++k) edges |= detail::biased15(u[k]) | detail::biased15(v[k]);
-        if (edges < (1u << 16)) {
-            std::int32_t n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-            std::int32_t mx = 0;
-            for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
-            for (; mx >= (std::int32_t(1) << 30); mx /= 2)
-                for (std::int32_t& x : n) x /= 2;
-            for (int k = 0; k < 3; ++k) out[k] = n[k];
-            return;
-        }
-    }
+// face_cross for any coordinates, in 64 bits: the edges halved until they fit 31 bits, the cross
+// product halved until it fits 30 (face_cross's definition; its int32 path gives the same values).
+inline void face_cross_wide(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
     std::int64_t e1[3] = {std::int64_t(b.x.raw()) - a.x.raw(), std::int64_t(b.y.raw()) - a.y.raw(),
                           std::int64_t(b.z.raw()) - a.z.raw()};
     std::int64_t e2[3] = {std::int64_t(c.x.raw()) - a.x.raw(), std::int64_t(c.y.raw()) - a.y.raw(),
@@ -78,6 +57,32 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
         mx /= 2;
     }
     for (int k = 0; k < 3; ++k) out[k] = static_cast<std::int32_t>(n[k]);
+}
+} // namespace detail
+
+inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
+    // Every coordinate in [-2^30, 2^30): the edges fit int32; every edge in [-2^15, 2^15): products
+    // within [-(2^30 - 2^15), 2^30], cross product within +-(2^31 - 2^15): all int32, and no halving
+    // of the edges (that needs 2^31). The same values as face_cross_wide.
+    const std::int32_t p[9] = {a.x.raw(), a.y.raw(), a.z.raw(), b.x.raw(), b.y.raw(), b.z.raw(),
+                               c.x.raw(), c.y.raw(), c.z.raw()};
+    std::uint32_t coords = 0;
+    for (const std::int32_t v : p) coords |= detail::biased30(v);
+    if (coords < (1u << 31)) {
+        const std::int32_t u[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]}, v[3] = {p[6] - p[0], p[7] - p[1], p[8] - p[2]};
+        std::uint32_t edges = 0;
+        for (int k = 0; k < 3; ++k) edges |= detail::biased15(u[k]) | detail::biased15(v[k]);
+        if (edges < (1u << 16)) {
+            std::int32_t n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            std::int32_t mx = 0;
+            for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
+            for (; mx >= (std::int32_t(1) << 30); mx /= 2)
+                for (std::int32_t& x : n) x /= 2;
+            for (int k = 0; k < 3; ++k) out[k] = n[k];
+            return;
+        }
+    }
+    detail::face_cross_wide(a, b, c, out);
 }
 
 // normalize(vec3_16{n}) (math/normalize.hpp: prescale to [2^29, 2^30), isqrt64 of the squared
