@@ -114,7 +114,7 @@ struct dot_parts_32x16 {
 // `steps` bits of restoring division by d: each step doubles the remainder r (r < d < 2^31, so 2r
 // fits uint32) and appends the next quotient bit to q. The loop of depth_ratio_split and
 // unit_fraction14_split.
-constexpr void restoring_steps(std::uint32_t& q, std::uint32_t& r, std::uint32_t d, int steps) {
+[[gnu::always_inline]] constexpr inline void restoring_steps(std::uint32_t& q, std::uint32_t& r, std::uint32_t d, int steps) {
     for (int i = 0; i < steps; ++i) {
         r <<= 1;
         q <<= 1;
