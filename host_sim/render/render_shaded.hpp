@@ -3,8 +3,7 @@
 //
 // Each format is compiled in its own file (render_shaded_<format>.cpp, an explicit instantiation):
 // one format instantiates every shading mode for all 8 feature sets, and the four in one file made it
-// the build's slowest file by far (318 s of CPU under ASan + UBSan, -O2); the four files take 90-112 s
-// each and build in parallel.
+// the build's slowest file by far under ASan + UBSan; four files can build in parallel.
 #pragma once
 #include <string>
 #include <vector>
