@@ -41,10 +41,14 @@ awk '
     /^Trace / { split($0, a, "/"); pc = a[2]
         k = (pc in fn) ? fn[pc] : "?"; ins[k] += n[pc]; total += n[pc]
         if (!(k in lo) || pc < lo[k]) lo[k] = pc
-        ex[pc]++; next }
+        ex[pc]++
+        if (k ~ /^(__|mem(cpy|set|move)$)/) { via[owner " <- " k] += n[pc]; if (k != last) calls[owner " <- " k]++ }
+        else owner = k
+        last = k; next }
     { tb = "" }
-    END { for (k in ins) printf "%d %d %s\n", ins[k], ex[lo[k]], k; printf "%d 0 (total)\n", total }
-' "$fifo" | sort -rn >"$report.raw" &
+    END { for (k in ins) printf "%d %d %s\n", ins[k], ex[lo[k]], k; printf "%d 0 (total)\n", total
+          for (k in via) printf "%d %d %s\n", via[k], calls[k], k >helpers }
+' helpers="$report.helpers.raw" "$fifo" | sort -rn >"$report.raw" &
 qemu-system-arm -M "$board" -icount shift=0 -display none -monitor none -serial none \
     -semihosting-config enable=on,target=native -d in_asm,exec,nochain -D "$fifo" -kernel "$elf" >"$out/$mode-$scene-$cpu.out"
 wait
@@ -54,7 +58,12 @@ grep '^row,' "$out/$mode-$scene-$cpu.out" || true
     total=$(awk '$3 == "(total)" { print $1 }' "$report.raw")
     awk -v t="$total" '$3 != "(total)" { f = $3; for (i = 4; i <= NF; ++i) f = f " " $i
         printf "%12d %5.1f%% %9d  %s\n", $1, 100 * $1 / t, $2, f }' "$report.raw" | c++filt
+    # Library helpers (libgcc, memcpy, memset) charged to the function that called them: "caller <-
+    # helper", with the helper's instructions (nested helpers included) and the caller's entries to it.
+    printf '\n%12s %6s %9s  %s\n' instructions share calls "caller <- helper"
+    sort -rn "$report.helpers.raw" | awk -v t="$total" '{ f = $3; for (i = 4; i <= NF; ++i) f = f " " $i
+        printf "%12d %5.1f%% %9d  %s\n", $1, 100 * $1 / t, $2, f }' | c++filt
 } >"$report"
-rm -f "$report.raw"
+rm -f "$report.raw" "$report.helpers.raw"
 head -41 "$report"
 echo "m0-profile: $report"
