@@ -48,6 +48,15 @@ struct has_begin_triangle<S, V, std::void_t<decltype(std::declval<S&>().begin_tr
                                     std::declval<const V&>(), std::declval<const V&>(), std::declval<const V&>()))>>
     : std::true_type {};
 
+// Such a shader may also have `std::uint32_t varyings_used() const`: after begin_triangle, the bit
+// mask of the varyings its spans read on this triangle (bit i: v[i]). The others get no plane set-up
+// (their span values are 0), which saves a shader that picks its work per triangle (the adaptive
+// kernel reads either the normal or the vertex lighting) a third of its set-up.
+template <class S, class = void>
+struct has_varyings_used : std::false_type {};
+template <class S>
+struct has_varyings_used<S, std::void_t<decltype(std::declval<const S&>().varyings_used())>> : std::true_type {};
+
 namespace detail {
 
 // lim = max_vertex_raw(sub_bits) < 2^31: 32-bit compares.
@@ -97,24 +106,37 @@ struct triangle_planes {
     return (2 + ((ex >> sub_bits) + 1) + ((ey >> sub_bits) + 1)) / 2;
 }
 
+// The plane of a varying the shader does not read (varyings_used): 0 everywhere. Field by field:
+// `plane{}` in the set-up loop becomes a memset call on the Cortex-M0 (~60 instructions).
+[[nodiscard, gnu::always_inline]] inline plane unused_plane() {
+    plane p;
+    p.base = 0;
+    p.step_x = 0;
+    p.step_y = 0;
+    p.rx = 0;
+    p.ry = 0;
+    return p;
+}
+
 // Narrow: setup_fits32 holds, so plane32.hpp's reciprocal set-up is exact (used where it is the cheaper).
 // Not constexpr: `t` is not zeroed first (every plane the shader reads is written below).
 template <int NV, bool Depth, bool Narrow>
 [[nodiscard]] inline triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
                                                                  const screen_vertex<NV>& c, std::int32_t area2,
-                                                                 int sub_bits, std::int32_t ex, std::int32_t ey) {
+                                                                 int sub_bits, std::int32_t ex, std::int32_t ey,
+                                                                 std::uint32_t used = ~0u) {
     triangle_planes<NV, Depth> t;
     if constexpr (!Depth) t.z = plane{};  // unused, but never copied indeterminate
     if constexpr (NV == 0) t.v[0] = plane{};
     if constexpr (Narrow && reciprocal_planes) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
-        for (int i = 0; i < NV; ++i) t.v[i] = make_plane32(f, a.v[i], b.v[i], c.v[i], 0);
+        for (int i = 0; i < NV; ++i) t.v[i] = ((used >> i) & 1u) != 0 ? make_plane32(f, a.v[i], b.v[i], c.v[i], 0) : unused_plane();
     } else {
         (void)area2;
         const plane_frame f = make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, sub_bits);
         if constexpr (Depth) t.z = make_plane(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
-        for (int i = 0; i < NV; ++i) t.v[i] = make_plane(f, a.v[i], b.v[i], c.v[i], 0);
+        for (int i = 0; i < NV; ++i) t.v[i] = ((used >> i) & 1u) != 0 ? make_plane(f, a.v[i], b.v[i], c.v[i], 0) : unused_plane();
     }
     return t;
 }
@@ -164,10 +186,15 @@ template <int NV, bool Narrow, class SpanFn>
     if (v1->y < v0->y) { const auto* t = v0; v0 = v1; v1 = t; }
     const std::int32_t y_mid = (v1->y - (std::int32_t(1) << n) / 2 + (std::int32_t(1) << n) - 1) >> n;
 
-    if constexpr (has_begin_triangle<std::remove_reference_t<SpanFn>, screen_vertex<NV>>::value) fn.begin_triangle(a, b, c);
+    using shader = std::remove_reference_t<SpanFn>;
+    std::uint32_t used = ~0u;  // the varyings that get planes
+    if constexpr (has_begin_triangle<shader, screen_vertex<NV>>::value) {
+        fn.begin_triangle(a, b, c);
+        if constexpr (has_varyings_used<shader>::value) used = fn.varyings_used();
+    }
     constexpr bool depth = span_uses_depth_v<SpanFn>;
     const triangle_planes<NV, depth> planes =
-        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey);
+        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey, used);
 
     // v1 left of the long edge v0->v2 puts the long edge on the right.
     const bool long_on_right = cross(*v0, *v1, *v2) < 0;

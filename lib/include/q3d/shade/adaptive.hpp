@@ -18,6 +18,7 @@
 #include <cstdint>
 
 #include "q3d/math/clamp.hpp"
+#include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
 #include "q3d/math/pow.hpp"
 #include "q3d/math/rsqrt.hpp"
@@ -28,6 +29,55 @@ namespace q3d::shade {
 inline constexpr int max_segment_k = 8;  // segments of at most 256 pixels
 
 namespace detail {
+// a * b, the C++ product (modulo 2^64), without a libgcc call where the Cortex-M0 needs one: when
+// both operands fit 32 bits, from mul_32x32's inline 16-bit products (~17 instructions; __aeabi_lmul
+// costs ~40), one 32-bit multiply when both fit 16 bits. Other CPUs multiply 64-bit values inline:
+// there it is the plain product. The bounds below multiply through these (the same values).
+[[nodiscard]] constexpr std::uint64_t mul_u64(std::uint64_t a, std::uint64_t b) {
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    if (((a | b) >> 32) == 0) {
+        if (((a | b) >> 16) == 0) return std::uint32_t(a) * std::uint32_t(b);
+        const q3d::detail::u64_words p = q3d::detail::mul_32x32(std::uint32_t(a), std::uint32_t(b));
+        return (std::uint64_t(p.hi) << 32) | p.lo;
+    }
+#endif
+    return a * b;
+}
+// The signed product of values whose product fits int64 (every caller's): one 32-bit multiply when
+// both lie in [-2^15, 2^15) (|a * b| <= 2^30), else mul_u64 of the magnitudes.
+[[nodiscard]] constexpr std::int64_t mul_s64(std::int64_t a, std::int64_t b) {
+    if (std::uint64_t(a + 32768) < 65536u && std::uint64_t(b + 32768) < 65536u)
+        return std::int32_t(a) * std::int32_t(b);
+    const std::uint64_t ua = a < 0 ? 0 - std::uint64_t(a) : std::uint64_t(a);
+    const std::uint64_t ub = b < 0 ? 0 - std::uint64_t(b) : std::uint64_t(b);
+    const std::uint64_t p = mul_u64(ua, ub);
+    return (a < 0) != (b < 0) ? -static_cast<std::int64_t>(p) : static_cast<std::int64_t>(p);
+}
+// a . b of an int32 vector and an int32 or int64 one (normals, light vectors, sums of normals: every
+// |product| < 2^62), exact in int64: three 32-bit products when every |a_i| < 2^15 and |b_i| < 2^16
+// (each < 2^31; q2_14 normals and their sums of three always are), else mul_s64.
+[[nodiscard]] constexpr std::int64_t dot3_small(const std::int32_t* a, const std::int32_t* b) {
+    return std::int64_t(a[0] * b[0]) + std::int64_t(a[1] * b[1]) + std::int64_t(a[2] * b[2]);
+}
+[[nodiscard]] constexpr std::int64_t dot3_wide(const std::int32_t* a, const std::int64_t* b) {
+    return mul_s64(a[0], b[0]) + mul_s64(a[1], b[1]) + mul_s64(a[2], b[2]);
+}
+[[nodiscard]] constexpr std::uint32_t max_bits3(const std::int32_t* v) { return abs_u32(v[0]) | abs_u32(v[1]) | abs_u32(v[2]); }
+[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int32_t* b) {
+    if (max_bits3(a) < (1u << 15) && max_bits3(b) < (1u << 16)) return dot3_small(a, b);
+    const std::int64_t wb[3] = {b[0], b[1], b[2]};
+    return dot3_wide(a, wb);
+}
+[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int64_t* b) {
+    const bool fit = std::uint64_t(b[0] + 65535) < 131071u && std::uint64_t(b[1] + 65535) < 131071u &&
+                     std::uint64_t(b[2] + 65535) < 131071u;
+    if (fit && max_bits3(a) < (1u << 15)) {
+        const std::int32_t nb[3] = {std::int32_t(b[0]), std::int32_t(b[1]), std::int32_t(b[2])};
+        return dot3_small(a, nb);
+    }
+    return dot3_wide(a, b);
+}
+
 // kd * 37 / 32 (the diffuse curvature weight of a light term, 8.8), truncated: in 32 bits for the
 // terms setup makes (kd <= 65280 < 2^17, so kd * 37 < 2^23), the same value as in 64.
 [[nodiscard]] constexpr std::uint64_t diffuse_curvature(std::uint32_t kd) {
@@ -51,18 +101,33 @@ namespace detail {
     return std::uint64_t(std::int64_t(dx) * dx + std::int64_t(dy) * dy + std::int64_t(dz) * dz);
 }
 
-// a * b saturated at 2^63 (setup arithmetic). Both below 2^32 (the usual case): the product is
-// exact in 64 bits and is compared with the cap; else a > cap / b, the same test without overflow
-// (a > floor(cap / b) <=> a * b > cap), at the price of a 64-bit division (~500 instructions on a
-// Cortex-M0).
+// a * b saturated at 2^63 (setup arithmetic): min(a * b, 2^63), exact, without a division or a
+// 64-bit multiply call. Both above 2^32: the product is >= 2^64. Else x = the one below 2^32 and
+// y = hi * 2^32 + lo the other: x * hi >= 2^31 already puts the product at 2^63 or more; otherwise
+// it is (x * hi) * 2^32 + x * lo < 2^63 + 2^64, which wraps uint64 at most once (then it is > 2^63
+// too). Each x * word is mul_32x32 (inline 16-bit products on a Cortex-M0). tests/shade/
+// test_adaptive_arith.cpp checks it against a 128-bit reference.
 [[nodiscard]] constexpr std::uint64_t sat_mul(std::uint64_t a, std::uint64_t b) {
     constexpr std::uint64_t cap = std::uint64_t(1) << 63;
-    if (((a | b) >> 32) == 0) {
-        const std::uint64_t p = a * b;
-        return p > cap ? cap : p;
-    }
-    if (a == 0 || b == 0) return 0;
-    return a > cap / b ? cap : a * b;
+    const bool a_small = (a >> 32) == 0;
+    if (!a_small && (b >> 32) != 0) return cap;
+    const std::uint32_t x = static_cast<std::uint32_t>(a_small ? a : b);
+    const std::uint64_t y = a_small ? b : a;
+    const q3d::detail::u64_words lo = q3d::detail::mul_32x32(x, static_cast<std::uint32_t>(y));
+    const std::uint64_t low = (std::uint64_t(lo.hi) << 32) | lo.lo;
+    if ((y >> 32) == 0) return low > cap ? cap : low;
+    const q3d::detail::u64_words hi = q3d::detail::mul_32x32(x, static_cast<std::uint32_t>(y >> 32));
+    if (hi.hi != 0 || hi.lo >= (1u << 31)) return cap;
+    const std::uint64_t top = std::uint64_t(hi.lo) << 32;
+    const std::uint64_t p = top + low;
+    return (p < top || p > cap) ? cap : p;
+}
+
+// ceil(x / (6 * 2^32)) for x <= 2^63 (a sat_mul result), in 32 bits: ceil(ceil(x / 2^32) / 6), the
+// same integer (nested ceilings of positive divisors compose), ceil(x / 2^32) <= 2^31.
+[[nodiscard]] constexpr std::uint64_t ceil_div_6_2_32(std::uint64_t x) {
+    const std::uint32_t c = static_cast<std::uint32_t>(x >> 32) + (static_cast<std::uint32_t>(x) != 0 ? 1u : 0u);
+    return (c + 5u) / 6u;
 }
 
 // a / b (b > 0) for the bounds' 64-bit values, by a 32-bit division when both fit 32 bits: the same
@@ -86,10 +151,10 @@ namespace detail {
 // is the interpolation remainder of a segment of that length). 64-bit: per-triangle setup only.
 [[nodiscard]] constexpr bool segment_fits(std::uint64_t L, std::uint32_t w_q16, std::uint64_t w2_q8,
                                           std::uint64_t w1_q8, std::uint32_t budget_q8) {
-    const std::uint64_t w2 = std::uint64_t(w_q16) * w_q16;  // 2^-32 rad^2, < 2^32
+    const std::uint64_t w2 = detail::mul_u64(w_q16, w_q16);  // 2^-32 rad^2, < 2^32
     // Both sides in 2^-40 LSB: quadratic term L^2 * w2 * W2 / 8, linear L * w * W1 * 2^16 / 4.
     const std::uint64_t budget = std::uint64_t(budget_q8) << 32;
-    const std::uint64_t quad = detail::sat_mul(detail::sat_mul(w2, w2_q8), L * L) / 8;
+    const std::uint64_t quad = detail::sat_mul(detail::sat_mul(w2, w2_q8), detail::mul_u64(L, L)) / 8;
     const std::uint64_t lin = detail::sat_mul(detail::sat_mul(std::uint64_t(w_q16) << 16, w1_q8), L) / 4;
     return quad <= budget && lin <= budget && quad + lin <= budget;
 }
@@ -127,13 +192,17 @@ namespace detail {
 // sqrt(x) for bounds, from math's rsqrt32: x * (1/sqrt(x)) with a 64-bit product, relative error
 // about 2^-15 (rsqrt32's 1 LSB of 16 bits); x shifted right by an even amount first to fit 32 bits.
 // Setup only (64-bit multiply). Cheap: one CLZ, a table read, a Newton step.
+// The shift is the smallest even one that brings x below 2^32, found from the high word in 32 bits
+// (the same as stepping by 2 on the 64-bit value, which costs a Cortex-M0 a call per step).
 [[nodiscard]] inline std::uint64_t approx_sqrt64(std::uint64_t x) {
     if (x == 0) return 0;
-    int sh = 0;
-    while ((x >> sh) > 0xFFFFFFFFu) sh += 2;
-    const std::uint32_t y = static_cast<std::uint32_t>(x >> sh);
+    const std::uint32_t top = static_cast<std::uint32_t>(x >> 32);
+    const int sh = top == 0 ? 0 : (bit_length32(top) + 1) & ~1;  // 2..32
+    const std::uint32_t y = sh == 0 ? static_cast<std::uint32_t>(x)
+                                    : (sh == 32 ? top : (top << (32 - sh)) | (static_cast<std::uint32_t>(x) >> sh));
     const scaled_u16 r = rsqrt32(y);  // 1/sqrt(y) = m * 2^-shift
-    const std::uint64_t root = (std::uint64_t(y) * r.m) >> r.shift;  // sqrt(y), shift in [15, 31]
+    const q3d::detail::u64_words p = q3d::detail::mul_32x32(y, r.m);
+    const std::uint64_t root = ((std::uint64_t(p.hi) << 32) | p.lo) >> r.shift;  // sqrt(y), shift in [15, 31]
     return root << (sh / 2);
 }
 
@@ -142,7 +211,8 @@ namespace detail {
     const std::int64_t big = std::int64_t(1) << 31;
     const bool shift = x >= big || x <= -big || y >= big || y <= -big || z >= big || z <= -big;
     if (shift) { x /= 4; y /= 4; z /= 4; }  // keeps the sum of squares below 2^64
-    const std::uint64_t s = std::uint64_t(x * x) + std::uint64_t(y * y) + std::uint64_t(z * z);
+    const std::uint64_t s = std::uint64_t(detail::mul_s64(x, x)) + std::uint64_t(detail::mul_s64(y, y)) +
+                            std::uint64_t(detail::mul_s64(z, z));
     return approx_sqrt64(s) << (shift ? 2 : 0);
 }
 
@@ -156,7 +226,7 @@ namespace detail {
                                std::int64_t(n0[2]) + n1[2] + n2[2]};
     const std::uint64_t mlen = length3(m[0], m[1], m[2]);  // q2_14 units
     if (mlen == 0) return 1u << 16;
-    auto along = [&](const std::int32_t n[3]) { return std::int64_t(n[0]) * m[0] + std::int64_t(n[1]) * m[1] + std::int64_t(n[2]) * m[2]; };
+    auto along = [&](const std::int32_t n[3]) { return detail::dot3(n, m); };
     std::int64_t lo = along(n0);
     lo = along(n1) < lo ? along(n1) : lo;
     lo = along(n2) < lo ? along(n2) : lo;
@@ -187,7 +257,7 @@ struct normal_cone {
 
 // sqrt(1 - c^2) in q14, rounded up (the cone bounds use it as an upper bound of a sine).
 [[nodiscard]] inline std::int64_t sin_of_cos14(std::int64_t c) {
-    const std::int64_t s2 = std::int64_t(16384) * 16384 - c * c;
+    const std::int64_t s2 = std::int64_t(16384) * 16384 - detail::mul_s64(c, c);
     return s2 <= 0 ? 0 : std::int64_t(approx_sqrt64(std::uint64_t(s2))) + 1;  // rounded up: an upper bound
 }
 
@@ -197,8 +267,7 @@ struct normal_cone {
     c.mlen = length3(c.m[0], c.m[1], c.m[2]);
     if (c.mlen == 0) return c;
     auto along = [&](const std::int32_t n[3]) {
-        return detail::div_s64(std::int64_t(n[0]) * c.m[0] + std::int64_t(n[1]) * c.m[1] + std::int64_t(n[2]) * c.m[2],
-                               std::int64_t(c.mlen));
+        return detail::div_s64(detail::dot3(n, c.m), std::int64_t(c.mlen));
     };
     std::int64_t lo = along(n0);
     lo = along(n1) < lo ? along(n1) : lo;
@@ -220,16 +289,16 @@ struct dot_range {
 [[nodiscard]] inline dot_range dot_over_cone(const normal_cone& c, const vec3_n& u, std::int64_t delta_q14) {
     dot_range r{};
     if (!c.valid || delta_q14 >= 8192) return r;  // no cone, or u turns by half a radian or more
-    const std::int64_t cd = 16384 - (delta_q14 * delta_q14) / 32768, sd = delta_q14;  // cos, sin of delta (bounds)
-    const std::int64_t cr = (c.cos_r * cd - c.sin_r * sd) / 16384;                    // cos(r + delta)
-    const std::int64_t sr = c.sin_r + (c.cos_r * sd) / 16384 + 1;  // >= sin(r + delta): hi up, lo down
+    const std::int64_t cd = 16384 - detail::mul_s64(delta_q14, delta_q14) / 32768, sd = delta_q14;  // cos, sin of delta (bounds)
+    const std::int64_t cr = (detail::mul_s64(c.cos_r, cd) - detail::mul_s64(c.sin_r, sd)) / 16384;                   // cos(r + delta)
+    const std::int64_t sr = c.sin_r + detail::mul_s64(c.cos_r, sd) / 16384 + 1;  // >= sin(r + delta): hi up, lo down
     if (cr <= 0) return r;  // the widened cone reaches past 90 degrees: no useful bound
-    const std::int64_t cc = detail::div_s64(std::int64_t(u.x.raw()) * c.m[0] + std::int64_t(u.y.raw()) * c.m[1] +
-                                                std::int64_t(u.z.raw()) * c.m[2], std::int64_t(c.mlen));
+    const std::int32_t uv[3] = {u.x.raw(), u.y.raw(), u.z.raw()};
+    const std::int64_t cc = detail::div_s64(detail::dot3(uv, c.m), std::int64_t(c.mlen));
     const std::int64_t sc = sin_of_cos14(cc > 16384 ? 16384 : (cc < -16384 ? -16384 : cc));
     // +-2: the truncating divisions above (the bounds must hold, not be nearest).
-    r.hi = cc >= cr ? 16384 : (cc * cr + sc * sr) / 16384 + 2;  // u inside the cone: the maximum is 1
-    const std::int64_t far = (cc * cr - sc * sr) / 16384 - 2;    // cos(theta + r'), valid while theta + r' <= pi
+    r.hi = cc >= cr ? 16384 : (detail::mul_s64(cc, cr) + detail::mul_s64(sc, sr)) / 16384 + 2;  // u inside the cone: the maximum is 1
+    const std::int64_t far = (detail::mul_s64(cc, cr) - detail::mul_s64(sc, sr)) / 16384 - 2;   // cos(theta + r'), valid while theta + r' <= pi
     r.lo = cc <= -cr ? -16384 : far;
     r.hi = r.hi > 16384 ? 16384 : r.hi;
     r.lo = r.lo < -16384 ? -16384 : r.lo;
@@ -301,14 +370,16 @@ namespace detail {
     const std::uint64_t p2 = n >= 2 ? pw(std::uint32_t(n - 2)) : 0;
     const std::uint64_t p1 = pw(std::uint32_t(n - 1));
     if (!fixed_vectors) {
-        const std::uint64_t c = nn * (nn - 1) * p2 + 2 * nn * p1;
+        const std::uint64_t c = detail::mul_u64(detail::mul_u64(nn, nn - 1), p2) + detail::mul_u64(2 * nn, p1);
         return c < 4 * nn * 32768 ? c : 4 * nn * 32768;
     }
     const std::uint64_t t = t15 > 32768 ? 32768 : t15;
-    const bool rising = t * t * nn <= (nn - 2 + (n < 2 ? 2 : 0)) * (std::uint64_t(1) << 30);  // t^2 <= (n-2)/n
-    const std::uint64_t first = rising ? (nn * (nn - 1) * p2 * ((std::uint64_t(1) << 30) - t * t) + ((std::uint64_t(1) << 30) - 1)) >> 30
+    const std::uint64_t t2 = detail::mul_u64(t, t);
+    const bool rising = detail::mul_u64(t2, nn) <= (nn - 2 + (n < 2 ? 2 : 0)) * (std::uint64_t(1) << 30);  // t^2 <= (n-2)/n
+    const std::uint64_t first = rising ? (detail::mul_u64(detail::mul_u64(detail::mul_u64(nn, nn - 1), p2), (std::uint64_t(1) << 30) - t2) +
+                                          ((std::uint64_t(1) << 30) - 1)) >> 30
                                        : 2 * (nn - 1) * 32768;
-    return first + (37 * nn * p1 + 31) / 32;
+    return first + (detail::mul_u64(37 * nn, p1) + 31) / 32;
 }
 
 inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, const std::uint32_t kd[3],
@@ -328,16 +399,19 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
     }
     // |(u.L)''| <= 1.155 w^2 (37/32) with L fixed; 13/8 when L turns too (|u''| + 2|u'||L'| + |L''|).
     const std::uint64_t dnum = fixed_vectors ? 37 : 52, dden = 32;
+    const std::uint64_t nnp1 = detail::mul_u64(nn, p1);  // n t^(n-1), the specular slope (1.15)
+    const std::uint64_t nh_noise = detail::mul_u64(nnp1, std::uint64_t(e.nh)) + (e.table15 << 14);
     for (int c = 0; c < 3; ++c) {
         const std::uint64_t d = kd[c], s = spec ? ks[c] : 0;
-        w.w2[c] += (d * dnum + dden - 1) / dden + ((s * c15 + 32767) >> 15);
+        w.w2[c] += (detail::mul_u64(d, dnum) + dden - 1) / dden + ((detail::mul_u64(s, c15) + 32767) >> 15);
         if (terminator) w.w1[c] += d;
         if (spec && n == 1 && nh.lo < e.nh) w.w1[c] += s;  // max(0, t)^1: a kink at N.H = 0
-        w.slope[c] += d + ((s * nn * p1 + 32767) >> 15);
-        w.hi[c] += ((d * (nlhi + std::uint64_t(e.nl))) >> 14) + 1 + ((s * p0 + 32767) >> 15);
-        std::uint64_t noise = ((d * std::uint64_t(e.nl) + 16383) >> 14) +
-                              ((s * (nn * p1 * std::uint64_t(e.nh) + (e.table15 << 14)) + (1ull << 29) - 1) >> 29);
-        if (terminator) w.fixed[c] += (s * p0 + 32767) >> 15;  // the gate's jump
+        w.slope[c] += d + ((detail::mul_u64(s, nnp1) + 32767) >> 15);
+        const std::uint64_t sp0 = detail::mul_u64(s, p0);
+        w.hi[c] += (detail::mul_u64(d, nlhi + std::uint64_t(e.nl)) >> 14) + 1 + ((sp0 + 32767) >> 15);
+        std::uint64_t noise = ((detail::mul_u64(d, std::uint64_t(e.nl)) + 16383) >> 14) +
+                              ((detail::mul_u64(s, nh_noise) + (1ull << 29) - 1) >> 29);
+        if (terminator) w.fixed[c] += (sp0 + 32767) >> 15;  // the gate's jump
         w.fixed[c] += 2 * noise;
     }
 }
@@ -371,9 +445,7 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
 template <int MaxLights>
 [[nodiscard]] inline std::uint64_t whole_triangle_error(const lighting<MaxLights>& lt, bool specular,
                                                         const eval_noise& e, const std::int32_t* const n[3]) {
-    auto dot = [](const std::int32_t* a, const std::int32_t* b) {
-        return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
-    };
+    auto dot = [](const std::int32_t* a, const std::int32_t* b) { return detail::dot3(a, b); };
     std::int64_t g[3][3];
     std::int64_t nmin2 = INT64_MAX;
     for (int i = 0; i < 3; ++i)
@@ -415,9 +487,8 @@ template <int MaxLights>
     }
     const error_weights ew = finish_weights(lw, lt.ambient);
     // W2 w^2 / 6 and W1 w * 37/64 (>= 1/sqrt 3), w in 2^-16: 8.8 LSB, rounded up.
-    const std::uint64_t quad = (detail::sat_mul(detail::sat_mul(w * w, ew.w2), 1) + (std::uint64_t(6) << 32) - 1) /
-                               (std::uint64_t(6) << 32);
-    const std::uint64_t lin = (detail::sat_mul(w * 37, ew.w1) + (std::uint64_t(64) << 16) - 1) / (std::uint64_t(64) << 16);
+    const std::uint64_t quad = detail::ceil_div_6_2_32(detail::sat_mul(detail::mul_u64(w, w), ew.w2));
+    const std::uint64_t lin = (detail::sat_mul(detail::mul_u64(w, 37), ew.w1) + (std::uint64_t(64) << 16) - 1) / (std::uint64_t(64) << 16);
     return quad + lin + ew.fixed;
 }
 

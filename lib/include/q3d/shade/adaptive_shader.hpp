@@ -16,6 +16,7 @@
 //   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
 //                            level (a) bound (whole_triangle_error: ~6 dot products a light), and a
 //                            reset of the lazily computed segment length;
+//   varyings_used()          then: the varyings the level reads (no planes are set up for the rest);
 //   operator()(span)         per span of n pixels: (a) when chosen; else n <= 2 or L_max < 2: (c);
 //                            else (b), L_max computed at the triangle's first span of 3+ pixels from
 //                            triangle_weights and the span's steps (after a ~30-operation lower bound,
@@ -155,6 +156,11 @@ public:
         // L_max < 2: k = 0, combined_shader's exact (phong) loop; else one segment or 2^k ones.
         kernel_.set_k(length_ < 2 ? 0 : (static_cast<std::uint32_t>(n - 1) <= length_ ? max_segment_k : k_));
         kernel_(sm);
+    }
+    // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings this triangle's spans read,
+    // the vertex lighting at level (a), else the normal (and position): no planes for the others.
+    [[nodiscard]] std::uint32_t varyings_used() const {
+        return whole_ ? 0x38u : (1u << nv_smooth) - 1u;
     }
     // The level of the current triangle: whether it is interpolated whole (level (a)).
     [[nodiscard]] bool whole_triangle() const { return whole_; }
