@@ -56,13 +56,13 @@ namespace detail {
 // a . b of an int32 vector and an int32 or int64 one (normals, light vectors, sums of normals: every
 // |product| < 2^62), exact in int64: three 32-bit products when every |a_i| < 2^15 and |b_i| < 2^16
 // (each < 2^31; q2_14 normals and their sums of three always are), else mul_s64.
-[[nodiscard]] constexpr std::int64_t dot3_small(const std::int32_t* a, const std::int32_t* b) {
+[[nodiscard, gnu::always_inline]] constexpr std::int64_t dot3_small(const std::int32_t* a, const std::int32_t* b) {
     return std::int64_t(a[0] * b[0]) + std::int64_t(a[1] * b[1]) + std::int64_t(a[2] * b[2]);
 }
 [[nodiscard]] constexpr std::int64_t dot3_wide(const std::int32_t* a, const std::int64_t* b) {
     return mul_s64(a[0], b[0]) + mul_s64(a[1], b[1]) + mul_s64(a[2], b[2]);
 }
-[[nodiscard]] constexpr std::uint32_t max_bits3(const std::int32_t* v) { return abs_u32(v[0]) | abs_u32(v[1]) | abs_u32(v[2]); }
+[[nodiscard, gnu::always_inline]] constexpr std::uint32_t max_bits3(const std::int32_t* v) { return abs_u32(v[0]) | abs_u32(v[1]) | abs_u32(v[2]); }
 [[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int32_t* b) {
     if (max_bits3(a) < (1u << 15) && max_bits3(b) < (1u << 16)) return dot3_small(a, b);
     const std::int64_t wb[3] = {b[0], b[1], b[2]};
@@ -149,14 +149,24 @@ namespace detail {
 // triangle errs by at most L/4 * |slope change| = L/4 * kd * w). w_q16: turn rate, 2^-16 rad per
 // pixel (< 2^16); W2, W1 and budget_q8 in 8.8 LSB. Any L >= 1, not only powers of two (the bound
 // is the interpolation remainder of a segment of that length). 64-bit: per-triangle setup only.
-[[nodiscard]] constexpr bool segment_fits(std::uint64_t L, std::uint32_t w_q16, std::uint64_t w2_q8,
-                                          std::uint64_t w1_q8, std::uint32_t budget_q8) {
+// segment_fits' two products that do not depend on L, formed once for a search over L.
+struct segment_terms {
+    std::uint64_t quad, lin;  // sat(w^2 * W2), sat(w * 2^16 * W1): 2^-40 LSB per L^2 * 8, per L * 4
+};
+[[nodiscard]] constexpr segment_terms make_segment_terms(std::uint32_t w_q16, std::uint64_t w2_q8, std::uint64_t w1_q8) {
     const std::uint64_t w2 = detail::mul_u64(w_q16, w_q16);  // 2^-32 rad^2, < 2^32
+    return {detail::sat_mul(w2, w2_q8), detail::sat_mul(std::uint64_t(w_q16) << 16, w1_q8)};
+}
+[[nodiscard]] constexpr bool segment_fits(std::uint64_t L, const segment_terms& t, std::uint32_t budget_q8) {
     // Both sides in 2^-40 LSB: quadratic term L^2 * w2 * W2 / 8, linear L * w * W1 * 2^16 / 4.
     const std::uint64_t budget = std::uint64_t(budget_q8) << 32;
-    const std::uint64_t quad = detail::sat_mul(detail::sat_mul(w2, w2_q8), detail::mul_u64(L, L)) / 8;
-    const std::uint64_t lin = detail::sat_mul(detail::sat_mul(std::uint64_t(w_q16) << 16, w1_q8), L) / 4;
+    const std::uint64_t quad = detail::sat_mul(t.quad, detail::mul_u64(L, L)) / 8;
+    const std::uint64_t lin = detail::sat_mul(t.lin, L) / 4;
     return quad <= budget && lin <= budget && quad + lin <= budget;
+}
+[[nodiscard]] constexpr bool segment_fits(std::uint64_t L, std::uint32_t w_q16, std::uint64_t w2_q8,
+                                          std::uint64_t w1_q8, std::uint32_t budget_q8) {
+    return segment_fits(L, make_segment_terms(w_q16, w2_q8, w1_q8), budget_q8);
 }
 
 // Largest k in [0, k_max] whose segments of 2^k pixels fit (segment_fits). A zero budget gives 0; a
@@ -166,8 +176,9 @@ namespace detail {
     if (k_max <= 0 || budget_q8 == 0) return 0;
     if (w_q16 == 0 || (w2_q8 == 0 && w1_q8 == 0)) return k_max;
     if (w_q16 >= (1u << 16)) return 0;  // a radian per pixel or more
+    const segment_terms t = make_segment_terms(w_q16, w2_q8, w1_q8);
     int k = 0;
-    while (k < k_max && segment_fits(std::uint64_t(1) << (k + 1), w_q16, w2_q8, w1_q8, budget_q8)) ++k;
+    while (k < k_max && segment_fits(std::uint64_t(1) << (k + 1), t, budget_q8)) ++k;
     return k;
 }
 
@@ -181,9 +192,10 @@ namespace detail {
     std::uint32_t lo = 1u << k;  // fits (or k == 0)
     if (k >= k_max) return lo;
     std::uint32_t hi = (2u << k) - 1u;  // 2^(k+1) does not fit; find the largest fitting L in [lo, hi]
+    const segment_terms t = make_segment_terms(w_q16, w2_q8, w1_q8);
     while (lo < hi) {
         const std::uint32_t mid = (lo + hi + 1u) / 2u;
-        if (segment_fits(mid, w_q16, w2_q8, w1_q8, budget_q8)) lo = mid;
+        if (segment_fits(mid, t, budget_q8)) lo = mid;
         else hi = mid - 1u;
     }
     return lo;

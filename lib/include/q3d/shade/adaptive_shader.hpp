@@ -90,6 +90,7 @@ public:
         for (std::uint32_t i = 0; i <= 64; ++i)
             spec_curvature_lo_[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, lt.shininess, true, false));
         if constexpr ((Features & feature_specular) != 0) noise_.table15 = table_error15(lt.shininess, spec.bits());
+        whole_limit_ = detail::sat_mul(std::uint64_t(6) * budget_, std::uint64_t(1) << 28);
     }
 
     // The pipeline's triangle hook (geometry/pipeline.hpp), before clipping: the mesh's own vertices.
@@ -304,7 +305,7 @@ private:
                 d2 = d > d2 ? d : d2;
             }
         // W2 * d2 / 2^28 / 6 > budget (8.8 LSB both).
-        return detail::sat_mul(most(w2), d2) > detail::sat_mul(std::uint64_t(6) * budget_, std::uint64_t(1) << 28);
+        return detail::sat_mul(most(w2), d2) > whole_limit_;
     }
     template <int NV>
     std::uint32_t pick_length(const span<NV>& s) const {
@@ -335,6 +336,7 @@ private:
     std::uint32_t length_ = 1;
     int k_ = 0;
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
+    std::uint64_t whole_limit_ = 0;          // 6 * budget * 2^28: whole_cannot_fit's threshold
 };
 
 } // namespace q3d::shade
