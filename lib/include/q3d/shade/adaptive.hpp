@@ -32,7 +32,13 @@ namespace detail {
 // a * b, the C++ product (modulo 2^64), without a libgcc call where the Cortex-M0 needs one: when
 // both operands fit 32 bits, from mul_32x32's inline 16-bit products (~17 instructions; __aeabi_lmul
 // costs ~40), one 32-bit multiply when both fit 16 bits. Other CPUs multiply 64-bit values inline:
-// there it is the plain product. The bounds below multiply through these (the same values).
+// there it is the plain product (slow_mul64 false), and so are mul_s64 and dot3. The bounds below
+// multiply through these (the same values).
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+inline constexpr bool slow_mul64 = true;  // Thumb-1: no long multiply, 64-bit products are calls
+#else
+inline constexpr bool slow_mul64 = false;
+#endif
 [[nodiscard]] constexpr std::uint64_t mul_u64(std::uint64_t a, std::uint64_t b) {
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
     if (((a | b) >> 32) == 0) {
@@ -46,6 +52,7 @@ namespace detail {
 // The signed product of values whose product fits int64 (every caller's): one 32-bit multiply when
 // both lie in [-2^15, 2^15) (|a * b| <= 2^30), else mul_u64 of the magnitudes.
 [[nodiscard]] constexpr std::int64_t mul_s64(std::int64_t a, std::int64_t b) {
+    if constexpr (!slow_mul64) return a * b;
     if (std::uint64_t(a + 32768) < 65536u && std::uint64_t(b + 32768) < 65536u)
         return std::int32_t(a) * std::int32_t(b);
     const std::uint64_t ua = a < 0 ? 0 - std::uint64_t(a) : std::uint64_t(a);
@@ -64,11 +71,13 @@ namespace detail {
 }
 [[nodiscard, gnu::always_inline]] constexpr std::uint32_t max_bits3(const std::int32_t* v) { return abs_u32(v[0]) | abs_u32(v[1]) | abs_u32(v[2]); }
 [[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int32_t* b) {
+    if constexpr (!slow_mul64) return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
     if (max_bits3(a) < (1u << 15) && max_bits3(b) < (1u << 16)) return dot3_small(a, b);
     const std::int64_t wb[3] = {b[0], b[1], b[2]};
     return dot3_wide(a, wb);
 }
 [[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int64_t* b) {
+    if constexpr (!slow_mul64) return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     const bool fit = std::uint64_t(b[0] + 65535) < 131071u && std::uint64_t(b[1] + 65535) < 131071u &&
                      std::uint64_t(b[2] + 65535) < 131071u;
     if (fit && max_bits3(a) < (1u << 15)) {
