@@ -90,3 +90,39 @@ TEST(NormalizeSetup, RandomSweep) {
     EXPECT_LE(a.max_err, 0.5 + 1e-3);
     EXPECT_LE(b.max_err, 0.5 + 1e-3);
 }
+
+namespace {
+// unit_component as it was before the clamp was dropped (the clamp to [-16384, 16384] of its result).
+std::int32_t unit_component_clamped(std::int32_t c, scaled_u16 r) {
+    const std::int32_t p = c * static_cast<std::int32_t>(r.m);
+    return clamp_i32(((p >> (r.shift - 15)) + 1) >> 1, -16384, 16384);
+}
+void expect_no_clamp(std::int32_t x, std::int32_t y, std::int32_t z) {
+    const std::uint32_t s = static_cast<std::uint32_t>(x * x) + static_cast<std::uint32_t>(y * y) +
+                            static_cast<std::uint32_t>(z * z);
+    if (s == 0) return;
+    const scaled_u16 r = rsqrt32(s);
+    const detail::unit_i32 u = detail::normalize_n_i32(x, y, z);
+    ASSERT_EQ(u.x, unit_component_clamped(x, r)) << x << " " << y << " " << z;
+    ASSERT_EQ(u.y, unit_component_clamped(y, r)) << x << " " << y << " " << z;
+    ASSERT_EQ(u.z, unit_component_clamped(z, r)) << x << " " << y << " " << z;
+}
+} // namespace
+
+// The per-pixel unit_component has no clamp: rsqrt32's bound (< 2^-15.19 relative, every uint32) keeps
+// |c| * 2^14 / |v| below 16384.44 before rounding. Every 16-bit component on an axis (the largest a
+// component gets: S = c^2) and next to one, and a seeded sweep, give the clamped form's bits.
+TEST(NormalizeN, ComponentNeedsNoClamp) {
+    for (std::int32_t c = -32767; c <= 32767; ++c) {
+        expect_no_clamp(c, 0, 0);
+        expect_no_clamp(0, c, 1);
+        expect_no_clamp(-1, 1, c);
+        expect_no_clamp(c, c, c);
+    }
+    std::uint64_t state = sweep_seed("NormalizeN.ComponentNeedsNoClamp");
+    auto next = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<std::int32_t>((state >> 33) % 65535u) - 32767;
+    };
+    for (int i = 0; i < 1000000; ++i) expect_no_clamp(next(), next(), next() >> (i & 15));
+}

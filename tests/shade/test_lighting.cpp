@@ -291,3 +291,114 @@ TEST(ShadeLighting, UnitOfMatchesReference) {
         expect_same_unit(static_cast<std::int32_t>(next()), static_cast<std::int32_t>(next()), static_cast<std::int32_t>(next()) >> (next() & 31));
     }
 }
+
+namespace {
+// specular_lookup as it was before specular_reader: shift and last computed at every call.
+std::uint32_t specular_lookup_reference(const specular_table& tab, std::uint32_t t20) {
+    t20 = t20 < (1u << 20) ? t20 : (1u << 20);
+    const int s = 20 - tab.bits();
+    const std::uint32_t last = (1u << tab.bits()) - 1u;
+    const std::uint32_t i = (t20 >> s) < last ? (t20 >> s) : last;
+    const std::uint32_t f = t20 - (i << s);
+    const std::uint32_t a = tab.entries()[i], b = tab.entries()[i + 1];
+    return a + (((b - a) * f + ((1u << s) >> 1)) >> s);
+}
+} // namespace
+
+// The reader's lookups against the reference: every 2^-20 input and the saturated ones, every table
+// size, three exponents; the signed form against max(0, t) from -2^21 to 2^21.
+TEST(ShadeSpecular, ReaderMatchesReference) {
+    for (int n : {1, 32, 1024})
+        for (int bits = min_specular_bits; bits <= max_specular_bits; ++bits) {
+            std::vector<std::uint16_t> st(specular_table::entries_for(bits));
+            specular_table t;
+            ASSERT_EQ(prepare_specular(t, st.data(), st.size(), bits, n), status::ok);
+            const specular_reader r = reader_of(t);
+            for (std::uint32_t x = 0; x <= (1u << 20) + 2; ++x)
+                ASSERT_EQ(specular_lookup(r, x), specular_lookup_reference(t, x)) << n << " " << bits << " " << x;
+            for (std::uint32_t x : {1u << 21, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu})
+                ASSERT_EQ(specular_lookup(r, x), specular_lookup_reference(t, x)) << x;
+            for (std::int32_t x = -(1 << 21); x <= (1 << 21); x += 7)
+                ASSERT_EQ(specular_lookup_signed(r, x),
+                          specular_lookup_reference(t, x > 0 ? static_cast<std::uint32_t>(x) : 0u)) << x;
+            for (std::int32_t x : {INT32_MIN, -1, 0, (1 << 20) - 1, 1 << 20, INT32_MAX})
+                ASSERT_EQ(specular_lookup_signed(r, x),
+                          specular_lookup_reference(t, x > 0 ? static_cast<std::uint32_t>(x) : 0u)) << x;
+        }
+}
+
+namespace {
+template <class F>
+void expect_pack_biased_matches() {
+    // Each channel's 8.16 value from 0 to 2^26 (saturated far beyond full scale), the others fixed.
+    for (std::uint32_t v = 0; v <= (1u << 26); v += 37) {
+        for (int c = 0; c < 3; ++c) {
+            rgb_intensity i{0x123456u, 0xABCDEFu, 0x7F8000u};
+            (c == 0 ? i.r : c == 1 ? i.g : i.b) = v;
+            const rgb_intensity b{i.r + channel_round, i.g + channel_round, i.b + channel_round};
+            ASSERT_TRUE(pack_biased<F>(b) == pack<F>(saturated(i))) << c << " " << v;
+        }
+    }
+}
+} // namespace
+
+// pack_biased(v + 2^15) == pack(saturate(v)) for every format, and for every value of an 8-bit channel
+// (each rounding boundary +-1) and a dense sweep beyond full scale.
+TEST(ShadeLighting, PackBiasedMatchesPack) {
+    expect_pack_biased_matches<rgb565>();
+    expect_pack_biased_matches<rgb565_be>();
+    expect_pack_biased_matches<rgb888>();
+    expect_pack_biased_matches<rgb666>();
+    expect_pack_biased_matches<gray8>();
+    for (std::uint32_t c8 = 0; c8 <= 256; ++c8)
+        for (std::int32_t d : {-1, 0, 1}) {
+            const std::uint32_t v = (c8 << 16) - (1u << 15) + static_cast<std::uint32_t>(d);
+            if (c8 == 0) continue;  // below 0 (v = 0 is in the sweep above)
+            const rgb_intensity i{v, v, v}, b{v + channel_round, v + channel_round, v + channel_round};
+            ASSERT_TRUE(pack_biased<rgb565>(b) == pack<rgb565>(saturated(i))) << v;
+            ASSERT_TRUE(pack_biased<rgb888>(b) == pack<rgb888>(saturated(i))) << v;
+        }
+}
+
+namespace {
+// light_sum_px (pixel_lighting, the kernels' fast path) against light_at over random unit normals.
+template <unsigned F, int N>
+void expect_sum_px_matches(const lighting<N>& lt, const specular_table& spec, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<std::int32_t> c(-16384, 16384);
+    const pixel_lighting<N> pl0 = pixel_lighting_of(lt, spec, 0u), pl1 = pixel_lighting_of(lt, spec, channel_round);
+    const std::int32_t p[3] = {0, 0, 0};
+    for (int i = 0; i < 200000; ++i) {
+        const vec3_n n = q3d::shade::detail::unit_of(c(rng) << 12, c(rng) << 12, c(rng) << (i & 15));
+        const rgb_intensity want = light_at<F>(lt, spec, n, p);
+        const q3d::detail::unit_i32 u{n.x.raw(), n.y.raw(), n.z.raw()};
+        const rgb_intensity got = saturated(light_sum_px<F>(pl0, u));
+        ASSERT_EQ(got.r, want.r) << i;
+        ASSERT_EQ(got.g, want.g) << i;
+        ASSERT_EQ(got.b, want.b) << i;
+        ASSERT_TRUE(pack_biased<rgb565>(light_sum_px<F>(pl1, u)) == pack<rgb565>(want)) << i;
+    }
+}
+} // namespace
+
+// The fast path gives light_at's bits: one to four directional lights (coloured, saturating), with and
+// without specular and two-sided lighting, shininess 1, 32 and 1024.
+TEST(ShadeLighting, PixelLightingMatchesLightAt) {
+    const std::uint32_t seed = shade_test::seed("ShadeLighting.PixelLightingMatchesLightAt");
+    for (int shin : {1, 32, 1024})
+        for (int count = 1; count <= 4; ++count) {
+            rig r(shin);
+            r.ls.count = 0;
+            const std::int32_t dirs[4][3] = {{0, 0, 1}, {1, 1, 1}, {-3, 1, 2}, {0, -1, -4}};
+            for (int k = 0; k < count; ++k) {
+                light d;
+                d.vector = v16(dirs[k][0], dirs[k][1], dirs[k][2]);
+                d.color = rgb8{static_cast<std::uint8_t>(255 - 40 * k), 200, static_cast<std::uint8_t>(60 * k)};
+                ASSERT_TRUE(r.ls.add(d));
+            }
+            r.reprepare();
+            expect_sum_px_matches<feature_specular>(r.lt, r.spec, seed + shin + count);
+            expect_sum_px_matches<0u>(r.lt, r.spec, seed + 2 * shin + count);
+            expect_sum_px_matches<feature_specular | feature_two_sided>(r.lt, r.spec, seed + 3 * shin + count);
+        }
+}

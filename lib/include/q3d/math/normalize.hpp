@@ -3,7 +3,8 @@
 // normalize_n(x, y, z)   PER-PIXEL, 32-bit operations only (3 squares, rsqrt32, 3 16x16->32
 //   products, shifts). Inputs: q2_14-scaled components (any common scale: only the direction
 //   matters) with |c| <= 32767; values outside are saturated to +-32767 first. Output: the q2_14 unit
-//   vector c * 16384 / |c|, each component rounded to nearest and clamped to [-16384, 16384].
+//   vector c * 16384 / |c|, each component rounded to nearest; never outside [-16384, 16384]
+//   (rsqrt32's bound: see unit_component, no clamp needed).
 //   Error per component against the exact double result (tests/math, q3d_math_report): measured
 //   0.76 LSB (analytic bound 0.94: rsqrt32's 2^-15.19 relative plus the final rounding), so never
 //   more than 1 LSB from the correctly rounded value. Short vectors keep their direction as long as
@@ -27,25 +28,47 @@
 namespace q3d {
 
 namespace detail {
-// c * 2^14 * m * 2^-shift, rounded, clamped to [-16384, 16384]; |c| <= 32767, shift in [15, 31].
-// Rounding as ((p >> (s - 1)) + 1) >> 1 = floor(p / 2^s) + the bit below the cut (round half up):
-// p + 1 cannot overflow (|p| <= 32767 * 65535 < 2^31 - 1 even for s = 1).
-[[nodiscard]] Q3D_MATH_HOT constexpr q2_14 unit_component(std::int32_t c, scaled_u16 r) {
-    const int s1 = r.shift - 15;                                   // s - 1 = 0..16
-    const std::int32_t p = c * static_cast<std::int32_t>(r.m);     // |p| < 2^31
-    const std::int32_t v = ((p >> s1) + 1) >> 1;                    // rounded, no overflow
-    return q2_14::from_raw(static_cast<std::int16_t>(clamp_i32(v, -16384, 16384)));
+// A unit vector's q2_14 components widened to int32 (each in [-16384, 16384]): what the per-pixel
+// code computes with, so no sign extension or int16 load sits between the normalisation and the dot
+// products.
+struct unit_i32 {
+    std::int32_t x, y, z;
+};
+
+// c * 2^14 * m * 2^-shift, rounded to nearest (ties up); |c| <= 32767, shift in [15, 31], and
+// (c, r) from a vector whose sum of squares S >= c^2 with r = rsqrt32(S). Rounding as
+// ((p >> (s - 1)) + 1) >> 1 = floor(p / 2^s) + the bit below the cut: p + 1 cannot overflow
+// (|p| <= 32767 * 65535 < 2^31 - 1 even for s = 1).
+// Range without a clamp: m * 2^-shift is within 0.874 LSB of m (relative 0.874 / 2^15 = 2^-15.19,
+// every uint32 S: rsqrt.hpp) of 1 / sqrt(S), and |c| <= sqrt(S), so |c * 2^14 * m * 2^-shift| <=
+// 16384 * (1 + 2^-15.19) < 16384.44, which rounds into [-16384, 16384]. The clamp the result used to
+// pass through never acted (tests/math: NormalizeN.ComponentNeedsNoClamp, every axis vector and a
+// seeded sweep against the clamped form).
+[[nodiscard]] Q3D_MATH_HOT constexpr std::int32_t unit_component(std::int32_t c, scaled_u16 r) {
+    const int s1 = r.shift - 15;                                // s - 1 = 0..16
+    const std::int32_t p = c * static_cast<std::int32_t>(r.m);  // |p| < 2^31
+    return ((p >> s1) + 1) >> 1;                                // rounded, no overflow, |.| <= 16384
 }
 
-// normalize_n of components already within +-32767, forced inline (Q3D_MATH_HOT): the per-pixel
-// evaluation's copy (shade/evaluate.hpp's unit_of), which knows when the clamp cannot act.
-[[nodiscard]] Q3D_MATH_HOT vec3_n normalize_n_unclamped(std::int32_t x, std::int32_t y, std::int32_t z) {
+// normalize_n of components already within +-32767 as int32 components, forced inline
+// (Q3D_MATH_HOT): the per-pixel evaluation's copy (shade/evaluate.hpp's unit_of), which knows when
+// normalize_n's input clamp cannot act.
+[[nodiscard]] Q3D_MATH_HOT unit_i32 normalize_n_i32(std::int32_t x, std::int32_t y, std::int32_t z) {
     // Each square < 2^30, so the sum < 3 * 2^30 fits uint32.
     const std::uint32_t s = static_cast<std::uint32_t>(x * x) + static_cast<std::uint32_t>(y * y) +
                             static_cast<std::uint32_t>(z * z);
-    if (s == 0) return normal_default;
+    if (s == 0) return {0, 0, 16384};  // normal_default
     const scaled_u16 r = rsqrt32_inline(s);
     return {unit_component(x, r), unit_component(y, r), unit_component(z, r)};
+}
+
+[[nodiscard]] constexpr vec3_n to_vec3_n(unit_i32 u) {
+    return {q2_14::from_raw(static_cast<std::int16_t>(u.x)), q2_14::from_raw(static_cast<std::int16_t>(u.y)),
+            q2_14::from_raw(static_cast<std::int16_t>(u.z))};
+}
+
+[[nodiscard]] Q3D_MATH_HOT vec3_n normalize_n_unclamped(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return to_vec3_n(normalize_n_i32(x, y, z));
 }
 } // namespace detail
 

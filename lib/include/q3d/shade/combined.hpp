@@ -66,7 +66,7 @@ public:
     using pixel_type = typename Target::pixel_type;
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr combined_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec, int k)
-        : target_(&t), depth_(d), lt_(&lt), spec_(&spec) {
+        : target_(&t), depth_(d), light_(lt, spec, 0u) {
         set_k(k);
     }
     // k is clamped to 0..max_segment_k.
@@ -124,12 +124,11 @@ public:
 private:
     template <int NV>
     rgb_intensity eval(const std::uint32_t* v) const {
-        return light_varyings<Features, MaxLights, NV>(*lt_, *spec_, v);
+        return light_.template at<NV>(v);
     }
     Target* target_;
     Depth* depth_;
-    const lighting<MaxLights>* lt_;
-    const specular_table* spec_;
+    exact_light<Features, MaxLights> light_;
     int k_ = 0;
 };
 

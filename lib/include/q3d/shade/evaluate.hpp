@@ -15,6 +15,9 @@
 // (else +z), H = normalize(L + V), each with normalize_n (<= 1 LSB per component, math/normalize.hpp).
 // Rounding: N.L and N.H are exact 2.28 dot products; d is rounded to 1.15; s comes from
 // specular_lookup (error in specular.hpp); each term truncates < 2^-16 LSB.
+// The kernels' exact evaluations (smooth.hpp exact_light) read directional lights with a viewer at
+// infinity through pixel_lighting, prepared once per draw, and light_sum_px: the same arithmetic in
+// the same order on 32-bit words (tests/shade: ShadeLighting.PixelLightingMatchesLightAt).
 #pragma once
 #include <cstdint>
 #include <type_traits>
@@ -41,6 +44,8 @@ namespace q3d::shade {
 
 namespace detail {
 
+using q3d::detail::unit_i32;
+
 // Round v >> s to nearest (s >= 0) without the overflow of v + half. 32-bit.
 [[nodiscard]] constexpr std::int32_t shr_round32(std::int32_t v, int s) {
     return s <= 0 ? v : (v >> s) + ((v >> (s - 1)) & 1);
@@ -56,7 +61,8 @@ namespace detail {
 // shr_round32(v, s) and cannot overflow (|v >> (s - 1)| < 2^16). normalize_n's clamp to +-32767
 // only acts when rounding carries the largest component to 2^15, i.e. when m >> (s - 1) >= 65535
 // (m, the OR of the |c|, bounds every |c| and rounding is monotone): only then is it applied.
-[[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
+// unit_of_i32 gives the components as int32 (the per-pixel form), unit_of as q2_14.
+[[nodiscard]] Q3D_SHADE_HOT unit_i32 unit_of_i32(std::int32_t x, std::int32_t y, std::int32_t z) {
     const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
     const int s = bit_length32(m) - 15;  // bit length above 15
     if (s > 0) {  // else |c| < 2^15 already: no shift, no clamp
@@ -70,7 +76,11 @@ namespace detail {
             z = clamp_i32(z, -32767, 32767);
         }
     }
-    return q3d::detail::normalize_n_unclamped(x, y, z);
+    return q3d::detail::normalize_n_i32(x, y, z);
+}
+
+[[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return q3d::detail::to_vec3_n(unit_of_i32(x, y, z));
 }
 
 // unit_of for the light, view and half vectors of point lights and a local viewer: one out-of-line
@@ -83,61 +93,141 @@ namespace detail {
     return unit_of(x, y, z);
 }
 
-// max(0, a.b) in 2^-20 units (0..2^20) for the specular lookup.
-[[nodiscard]] constexpr std::uint32_t clamped_dot20(vec3_n a, vec3_n b) {
-    const std::int32_t d = shr_round32(dot_raw32(a, b), 8);
-    return static_cast<std::uint32_t>(clamp_i32(d, 0, 1 << 20));
+[[nodiscard]] constexpr unit_i32 widen(vec3_n v) { return {v.x.raw(), v.y.raw(), v.z.raw()}; }
+
+[[nodiscard]] constexpr std::int32_t dot_i32(unit_i32 a, unit_i32 b) {  // exact: |.| <= 3 * 2^28
+    return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-// Forced inline: out of line, its vec3_n arguments go through memory (a memcpy each on the M0).
+// One light's terms added to acc (forced inline: out of line its vectors go through memory, a memcpy
+// each on the M0). Where N.L <= 0 nothing is added: d = max(0, round(N.L)) is 0 and the specular gate
+// (N.L > 0) is closed, so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
+// rounding shift is (v + 2^12) >> 13 = shr_round32(v, 13), no overflow for |v| <= 3 * 2^28) and
+// t = max(0, round(N.H / 2^8)) in 2^-20 units for specular_lookup, saturated at 2^20. Both dot
+// products come first, so the normal is dead before the sums are touched (fewer live registers).
 template <bool Specular, class Spec>
-Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, const light_term& t, vec3_n n, vec3_n l, vec3_n h, const Spec& spec) {
-    const std::int32_t ndl_raw = dot_raw32(n, l);
-    const std::uint32_t d = saturate_unit15(shr_round32(ndl_raw, 13));
-    acc.r += (t.kd[0] * d) >> 7;
-    acc.g += (t.kd[1] * d) >> 7;
-    acc.b += (t.kd[2] * d) >> 7;
+Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, unit_i32 n, unit_i32 l, unit_i32 h, const std::uint32_t* kd,
+                                       const std::uint32_t* ks, const Spec& spec) {
+    const std::int32_t ndl = dot_i32(n, l);
+    std::int32_t t = 0;
+    if constexpr (Specular) t = (dot_i32(n, h) + 128) >> 8;
+    if (ndl <= 0) return;
+    std::uint32_t d = static_cast<std::uint32_t>(ndl + 4096) >> 13;
+    if ((d >> 15) != 0) d = 32768u;  // d >= 32768: min(32768, d)
+    acc.r += (kd[0] * d) >> 7;
+    acc.g += (kd[1] * d) >> 7;
+    acc.b += (kd[2] * d) >> 7;
     if constexpr (!Specular) {
         (void)h;
+        (void)ks;
         (void)spec;
+        (void)t;
     } else {
-        // Gate without a branch: lit is 0 or 1.
-        const std::uint32_t lit = static_cast<std::uint32_t>(ndl_raw > 0);
-        const std::uint32_t s = specular_lookup(spec, clamped_dot20(n, h)) * lit;
-        acc.r += (t.ks[0] * s) >> 7;
-        acc.g += (t.ks[1] * s) >> 7;
-        acc.b += (t.ks[2] * s) >> 7;
+        const std::uint32_t s = specular_lookup_signed(spec, t);
+        acc.r += (ks[0] * s) >> 7;
+        acc.g += (ks[1] * s) >> 7;
+        acc.b += (ks[2] * s) >> 7;
     }
 }
 
+template <unsigned Features>
+[[nodiscard]] constexpr auto reader_for(const specular_table& spec) {
+    if constexpr ((Features & feature_specular) != 0) return reader_of(spec);
+    else return no_specular{};
+}
+template <unsigned Features>
+[[nodiscard]] constexpr no_specular reader_for(const no_specular& s) {
+    return s;
+}
+
+// Two-sided lighting: n negated where it points away from the viewer v (dot < 0).
+[[nodiscard]] constexpr unit_i32 facing(unit_i32 n, std::int32_t n_dot_v) {
+    return n_dot_v < 0 ? unit_i32{-n.x, -n.y, -n.z} : n;
+}
+
 } // namespace detail
+
+// What the per-pixel evaluation of directional lights with a viewer at infinity reads, laid out once
+// per draw by the kernels' constructors (pixel_lighting_of): the vectors widened to int32 and every
+// field a 32-bit word at a small offset from one base, so a Cortex-M0 reaches each with one LDR (an
+// int16 needs two: LDRSH has no immediate offset), and the table's shift, mask and rounding half
+// computed once. `start` is the ambient term plus a bias: 0 for light_varyings, 2^15 for phong's
+// packing (pack_biased in intensity.hpp). Values are those of light_at, bit for bit.
+struct light_px {
+    q3d::detail::unit_i32 l, h;   // unit vector towards the light, unit half vector (q2_14 raws)
+    std::uint32_t kd[3], ks[3];  // 8.8
+};
+
+template <int MaxLights>
+struct pixel_lighting {
+    std::uint32_t start[3]{};  // 8.16: ambient + bias
+    int dir_count = 0;
+    specular_reader spec{};
+    light_px dir[MaxLights]{};
+};
+
+template <int MaxLights>
+[[nodiscard]] constexpr pixel_lighting<MaxLights> pixel_lighting_of(const lighting<MaxLights>& lt,
+                                                                    const specular_table& spec, std::uint32_t bias) {
+    pixel_lighting<MaxLights> r{};
+    for (int c = 0; c < 3; ++c) r.start[c] = lt.ambient[c] + bias;
+    r.dir_count = lt.dir_count;
+    r.spec = reader_of(spec);
+    for (int i = 0; i < lt.dir_count; ++i) {
+        r.dir[i].l = detail::widen(lt.dir[i].l);
+        r.dir[i].h = detail::widen(lt.dir[i].h);
+        for (int c = 0; c < 3; ++c) {
+            r.dir[i].kd[c] = lt.dir[i].kd[c];
+            r.dir[i].ks[c] = lt.dir[i].ks[c];
+        }
+    }
+    return r;
+}
+
+// light_at's sum for directional lights and a viewer at infinity, from pixel_lighting and the int32
+// unit normal, before saturation: start + the lights' terms (< 2^30, see above).
+template <unsigned Features, int MaxLights>
+[[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_sum_px(const pixel_lighting<MaxLights>& pl, q3d::detail::unit_i32 n) {
+    static_assert(!needs_position(Features), "pixel_lighting is for directional lights and a viewer at infinity");
+    constexpr bool specular = (Features & feature_specular) != 0;
+    if constexpr ((Features & feature_two_sided) != 0) n = detail::facing(n, n.z);  // V = +z
+    rgb_intensity acc{pl.start[0], pl.start[1], pl.start[2]};
+    // dir_count <= MaxLights (prepare): said here so that a one-light kernel has no loop.
+    const int count = pl.dir_count < MaxLights ? pl.dir_count : MaxLights;
+    for (int i = 0; i < count; ++i) {
+        const light_px& t = pl.dir[i];
+        detail::add_light<specular>(acc, n, t.l, t.h, t.kd, t.ks, pl.spec);
+    }
+    return acc;
+}
+
+[[nodiscard]] constexpr rgb_intensity saturated(rgb_intensity acc) {
+    return {saturate_intensity(acc.r), saturate_intensity(acc.g), saturate_intensity(acc.b)};
+}
 
 // Features: the feature_* bits of light.hpp; bits not set cost nothing (the code is not there).
 // Spec: specular_table, or no_specular when Features lacks feature_specular (then no pow code and no
 // table type appear in the program: what lets a Gouraud-only firmware link no Phong code).
 template <unsigned Features, int MaxLights, class Spec>
-[[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_at(const lighting<MaxLights>& lt, const Spec& spec, vec3_n n,
-                                            const std::int32_t* p) {
+[[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_at(const lighting<MaxLights>& lt, const Spec& spec, vec3_n n_in,
+                                                   const std::int32_t* p) {
     static_assert((Features & feature_specular) == 0 || std::is_same_v<Spec, specular_table>,
                   "specular kernels need the t^n table");
     constexpr bool specular = (Features & feature_specular) != 0;
     constexpr bool local_viewer = (Features & feature_local_viewer) != 0;
+    const auto rd = detail::reader_for<Features>(spec);
+    detail::unit_i32 n = detail::widen(n_in);
     rgb_intensity acc{lt.ambient[0], lt.ambient[1], lt.ambient[2]};
     vec3_n v = normal_default;  // towards the viewer: +z at infinity
     if constexpr (local_viewer) v = detail::unit_of_vector(-p[0], -p[1], -p[2]);
-    if constexpr ((Features & feature_two_sided) != 0) {
-        const std::int16_t sign = dot_raw32(n, v) < 0 ? -1 : 1;  // seen from the back: light the back
-        n = {q2_14::from_raw(static_cast<std::int16_t>(n.x.raw() * sign)),
-             q2_14::from_raw(static_cast<std::int16_t>(n.y.raw() * sign)),
-             q2_14::from_raw(static_cast<std::int16_t>(n.z.raw() * sign))};
-    }
+    if constexpr ((Features & feature_two_sided) != 0) n = detail::facing(n, detail::dot_i32(n, detail::widen(v)));
     for (int i = 0; i < lt.dir_count; ++i) {
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;
         if constexpr (specular && local_viewer)
             h = detail::unit_of_vector(std::int32_t(t.l.x.raw()) + v.x.raw(), std::int32_t(t.l.y.raw()) + v.y.raw(),
-                                std::int32_t(t.l.z.raw()) + v.z.raw());
-        detail::add_light<specular>(acc, t, n, t.l, h, spec);
+                                       std::int32_t(t.l.z.raw()) + v.z.raw());
+        detail::add_light<specular>(acc, n, detail::widen(t.l), detail::widen(h), t.kd, t.ks, rd);
     }
     if constexpr ((Features & feature_point_lights) != 0) {
         // |t.p| <= 2^30 (setup), but a vertex far from the eye saturates p at +-(2^31 - 1), where
@@ -146,19 +236,16 @@ template <unsigned Features, int MaxLights, class Spec>
         for (int i = 0; i < lt.point_count; ++i) {
             const light_term& t = lt.point[i];
             const vec3_n l = detail::unit_of_vector((t.p[0] >> far) - (p[0] >> far), (t.p[1] >> far) - (p[1] >> far),
-                                             (t.p[2] >> far) - (p[2] >> far));
+                                                    (t.p[2] >> far) - (p[2] >> far));
             vec3_n h{};
             if constexpr (specular)
                 h = detail::unit_of_vector(std::int32_t(l.x.raw()) + v.x.raw(), std::int32_t(l.y.raw()) + v.y.raw(),
-                                    std::int32_t(l.z.raw()) + v.z.raw());
-            detail::add_light<specular>(acc, t, n, l, h, spec);
+                                           std::int32_t(l.z.raw()) + v.z.raw());
+            detail::add_light<specular>(acc, n, detail::widen(l), detail::widen(h), t.kd, t.ks, rd);
         }
     }
     (void)p;
-    acc.r = saturate_intensity(acc.r);
-    acc.g = saturate_intensity(acc.g);
-    acc.b = saturate_intensity(acc.b);
-    return acc;
+    return saturated(acc);
 }
 
 } // namespace q3d::shade

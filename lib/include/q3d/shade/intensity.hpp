@@ -5,8 +5,10 @@
 // (ties up), when packing into a pixel format. 32-bit operations only: per-pixel safe.
 #pragma once
 #include <cstdint>
+#include <type_traits>
 
 #include "q3d/math/bits.hpp"
+#include "q3d/pixel.hpp"
 
 namespace q3d::shade {
 
@@ -32,6 +34,29 @@ struct rgb_intensity {
 template <class Format>
 [[nodiscard]] Q3D_MATH_HOT constexpr Format pack(const rgb_intensity& i) {
     return Format::from_rgb8(channel_of(i.r), channel_of(i.g), channel_of(i.b));
+}
+
+// The rounding half of channel_of, added once to a sum that pack_biased then packs.
+inline constexpr std::uint32_t channel_round = 1u << (intensity_frac_bits - 1);
+
+// pack(saturate(v)) for each channel of i = v + channel_round (v < 2^30): channel_of is monotone and
+// channel_of(intensity_full) = 255, so channel_of(min(v, full)) = min((v + 2^15) >> 16, 255). The
+// per-pixel kernel adds the half once per draw (into the ambient term) and saturates the 8-bit value
+// with one small compare. Same pixels as pack(saturate), bit for bit (tests/shade).
+// RGB565 keeps each channel's top bits (pixel.hpp: (c8 & 0xF8) << 8 and so on), and
+// min(v >> 16, 255) >> k = min(v >> (16 + k), 2^(8-k) - 1): the narrow channel is saturated directly,
+// without the masks (tests/shade: ShadeLighting.PackBiasedMatchesPack, every channel value).
+template <class Format>
+[[nodiscard]] Q3D_MATH_HOT constexpr Format pack_biased(const rgb_intensity& i) {
+    auto top = [](std::uint32_t v, int drop) {  // min(v >> (16 + drop), 255 >> drop)
+        const std::uint32_t c = v >> (intensity_frac_bits + drop), hi = 255u >> drop;
+        return c < hi ? c : hi;
+    };
+    if constexpr (std::is_same_v<Format, rgb565>) {
+        return {static_cast<std::uint16_t>((top(i.r, 3) << 11) | (top(i.g, 2) << 5) | top(i.b, 3))};
+    } else {
+        return Format::from_rgb8(top(i.r, 0), top(i.g, 0), top(i.b, 0));
+    }
 }
 
 // Per-pixel step between two intensities `2^k` pixels apart: (b - a) / 2^k rounded toward zero, so

@@ -15,12 +15,17 @@
 
 namespace q3d::shade {
 
+// The unit normal of the interpolated normal varyings (span units: value << 16, modular).
+[[nodiscard]] Q3D_SHADE_HOT q3d::detail::unit_i32 normal_of_varyings(const std::uint32_t* vv) {
+    return detail::unit_of_i32(static_cast<std::int32_t>(vv[0]), static_cast<std::int32_t>(vv[1]),
+                               static_cast<std::int32_t>(vv[2]));
+}
+
 // The lighting at the point whose varyings are vv[0..NV) (span units: value << 16, modular).
 template <unsigned Features, int MaxLights, int NV>
 [[nodiscard]] Q3D_SHADE_HOT rgb_intensity light_varyings(const lighting<MaxLights>& lt, const specular_table& spec,
                                                   const std::uint32_t* vv) {
-    const vec3_n n = detail::unit_of(static_cast<std::int32_t>(vv[0]), static_cast<std::int32_t>(vv[1]),
-                                     static_cast<std::int32_t>(vv[2]));
+    const vec3_n n = q3d::detail::to_vec3_n(normal_of_varyings(vv));
     std::int32_t p[3] = {0, 0, 0};
     if constexpr (needs_position(Features)) {
         static_assert(NV >= 6, "point lights and a local viewer need the position varyings");
@@ -28,6 +33,36 @@ template <unsigned Features, int MaxLights, int NV>
     }
     return light_at<Features>(lt, spec, n, p);
 }
+
+// What a kernel's exact evaluation reads, prepared once per draw in its constructor: pixel_lighting
+// for directional lights with a viewer at infinity (the fast path: light_sum_px, the same values as
+// light_varyings), else the lighting and table themselves. Bias: see pixel_lighting.
+template <unsigned Features, int MaxLights>
+class exact_light {
+public:
+    constexpr exact_light(const lighting<MaxLights>& lt, const specular_table& spec, std::uint32_t bias)
+        : lt_(&lt), spec_(&spec), px_(pixel_lighting_of(lt, spec, bias)) {}
+    // The unsaturated sum start + terms (start = ambient + bias) at varyings vv.
+    template <int NV>
+    [[nodiscard]] Q3D_SHADE_HOT rgb_intensity sum(const std::uint32_t* vv) const {
+        if constexpr (!needs_position(Features)) {
+            return light_sum_px<Features>(px_, normal_of_varyings(vv));
+        } else {  // light_varyings' saturated value: bias 0 only (combined_shader)
+            return light_varyings<Features, MaxLights, NV>(*lt_, *spec_, vv);
+        }
+    }
+    // light_varyings' value: the sum saturated (bias 0).
+    template <int NV>
+    [[nodiscard]] Q3D_SHADE_HOT rgb_intensity at(const std::uint32_t* vv) const {
+        if constexpr (!needs_position(Features)) return saturated(sum<NV>(vv));
+        else return light_varyings<Features, MaxLights, NV>(*lt_, *spec_, vv);
+    }
+
+private:
+    const lighting<MaxLights>* lt_;
+    const specular_table* spec_;
+    pixel_lighting<MaxLights> px_;
+};
 
 template <int NV>
 constexpr void load_varyings(const span<NV>& s, std::uint32_t* v, std::uint32_t* dv) {
@@ -45,7 +80,7 @@ public:
     using pixel_type = typename Target::pixel_type;
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr phong_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec)
-        : target_(&t), depth_(d), lt_(&lt), spec_(&spec) {}
+        : target_(&t), depth_(d), light_(lt, spec, fast ? channel_round : 0u) {}
 
     template <int NV>
     void operator()(const span<NV>& s) const {
@@ -54,16 +89,22 @@ public:
         std::uint32_t v[NV], dv[NV];
         load_varyings(s, v, dv);
         for (int x = s.x0; x < s.x1; ++x) {
-            if (z.pass(x)) out.put(x, pack<pixel_type>(light_varyings<Features, MaxLights, NV>(*lt_, *spec_, v)));
+            if (z.pass(x)) out.put(x, pixel<NV>(v));
             for (int i = 0; i < NV; ++i) v[i] += dv[i];
         }
     }
 
 private:
+    static constexpr bool fast = !needs_position(Features);
+    // pack(saturated(sum)) computed as pack_biased(sum + 2^15): see intensity.hpp.
+    template <int NV>
+    [[nodiscard]] Q3D_SHADE_HOT pixel_type pixel(const std::uint32_t* v) const {
+        if constexpr (fast) return pack_biased<pixel_type>(light_.template sum<NV>(v));
+        else return pack<pixel_type>(light_.template at<NV>(v));
+    }
     Target* target_;
     Depth* depth_;
-    const lighting<MaxLights>* lt_;
-    const specular_table* spec_;
+    exact_light<Features, MaxLights> light_;
 };
 
 } // namespace q3d::shade

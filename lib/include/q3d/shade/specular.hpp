@@ -25,18 +25,41 @@ struct no_specular {};
 inline constexpr int min_specular_bits = 5;
 inline constexpr int max_specular_bits = 15;
 
-// t^n in 1.15 (0..32768) for t in 2^-20 units (0..2^20; above: saturated). Needs the table's bits in
-// 5..15 (prepare_specular checks it); a default-constructed table (bits 1) is never read this way.
-// Forced inline (Q3D_MATH_HOT): it runs once per evaluated pixel and light.
+// What the per-pixel lookup reads of a table, computed once per draw (specular_reader): the entries,
+// the shift s = 20 - bits, the fraction mask 2^s - 1 and the rounding half 2^(s-1). Plain 32-bit
+// fields: the kernels' loops load each with one instruction, and none of them is recomputed per pixel.
+struct specular_reader {
+    const std::uint16_t* e = nullptr;
+    std::uint32_t shift = 0, mask = 0, half = 0, top = 0;  // top = 2^bits, the last entry's index
+};
+
+[[nodiscard]] constexpr specular_reader reader_of(const specular_table& tab) {
+    const std::uint32_t s = static_cast<std::uint32_t>(20 - tab.bits());
+    return {tab.entries(), s, (1u << s) - 1u, (1u << s) >> 1, 1u << tab.bits()};
+}
+
+// t^n in 1.15 (0..32768) for a signed t in 2^-20 units, read as max(0, t) (above 2^20: saturated).
+// Needs the table's bits in 5..15 (prepare_specular checks it); a default-constructed table (bits 1)
+// is never read this way. Linear interpolation between entries i = t >> s and i + 1 with
+// f = t mod 2^s, rounded to nearest: e[i] + ((e[i+1] - e[i]) * f + 2^(s-1)) >> s. One unsigned compare
+// decides the common case 0 <= t < 2^20; t <= 0 reads e[0] (i = f = 0), t >= 2^20 reads e[2^bits]
+// (the formula at i = 2^bits - 1, f = 2^s gives exactly that: entries never decrease). Forced inline
+// (Q3D_MATH_HOT): it runs once per evaluated pixel and light.
+[[nodiscard]] Q3D_MATH_HOT constexpr std::uint32_t specular_lookup_signed(const specular_reader& r, std::int32_t t) {
+    const std::uint32_t u = static_cast<std::uint32_t>(t);
+    if (u >= (1u << 20)) return r.e[t < 0 ? 0u : r.top];
+    const std::uint32_t i = u >> r.shift;
+    const std::uint32_t a = r.e[i], b = r.e[i + 1];
+    return a + (((b - a) * (u & r.mask) + r.half) >> r.shift);
+}
+
+// The same for an unsigned t20 (any value above 2^20 saturates).
+[[nodiscard]] Q3D_MATH_HOT constexpr std::uint32_t specular_lookup(const specular_reader& r, std::uint32_t t20) {
+    return specular_lookup_signed(r, static_cast<std::int32_t>(t20 < (1u << 20) ? t20 : (1u << 20)));
+}
+
 [[nodiscard]] Q3D_MATH_HOT constexpr std::uint32_t specular_lookup(const specular_table& tab, std::uint32_t t20) {
-    t20 = t20 < (1u << 20) ? t20 : (1u << 20);
-    const int s = 20 - tab.bits();
-    const std::uint32_t last = (1u << tab.bits()) - 1u;
-    const std::uint32_t i = (t20 >> s) < last ? (t20 >> s) : last;
-    const std::uint32_t f = t20 - (i << s);  // 0 .. 2^s
-    const std::uint16_t* e = tab.entries();
-    const std::uint32_t a = e[i], b = e[i + 1];
-    return a + (((b - a) * f + ((1u << s) >> 1)) >> s);
+    return specular_lookup(reader_of(tab), t20);
 }
 
 // The smallest table (bits 10..15) whose interpolation error n^2 / 8 * 2^-2bits stays below 0.05 LSB
