@@ -40,7 +40,9 @@ namespace detail {
     const int k = !clz_instruction && x >= (1u << 28) ? rsqrt_shift_top(x) : (clz32(x) & ~1);
     const std::uint32_t u = x << k;              // U = u / 2^30 in [1, 4)
     const std::uint32_t hi = u >> 31;            // 1 when U >= 2
-    const std::uint32_t idx = ((u >> (23 + hi)) & 0x7Fu) | (hi << 7);
+    // The 7 bits after the leading one, plus 128 for U >= 2: u >> (23 + hi) is 128 + those bits (its
+    // top bit is the leading one), so the index is that - 128 + 128 * hi.
+    const std::uint32_t idx = (u >> (23 + hi)) + (hi << 7) - 128u;
     const std::uint32_t y0 = rsqrt_table[idx];  // y0 / 2^16
     // U * y0 in Q.30 (~sqrt(U), < 2^31): u * y0 / 2^16 from two 16x16 products.
     const std::uint32_t uy = (u >> 16) * y0 + (((u & 0xFFFFu) * y0) >> 16);

@@ -86,11 +86,11 @@ public:
     void operator()(const span<NV>& s) const {
         depth_cursor<Depth> z(depth_, s);
         run_writer<Target> out(*target_, s.y);
-        std::uint32_t v[NV], dv[NV];
-        load_varyings(s, v, dv);
+        std::uint32_t v[NV];
+        for (int i = 0; i < NV; ++i) v[i] = static_cast<std::uint32_t>(s.v[i]);
         for (int x = s.x0; x < s.x1; ++x) {
             if (z.pass(x)) out.put(x, pixel<NV>(v));
-            for (int i = 0; i < NV; ++i) v[i] += dv[i];
+            for (int i = 0; i < NV; ++i) v[i] += static_cast<std::uint32_t>(s.dv[i]);
         }
     }
 
