@@ -36,7 +36,9 @@ template <unsigned Features, int MaxLights, int NV>
 
 // What a kernel's exact evaluation reads, prepared once per draw in its constructor: pixel_lighting
 // for directional lights with a viewer at infinity (the fast path: light_sum_px, the same values as
-// light_varyings), else the lighting and table themselves. Bias: see pixel_lighting.
+// light_varyings), else the lighting and table themselves. Bias: see pixel_lighting. The fast path
+// copies the lighting when the kernel is constructed (draw.hpp does so per draw): a kernel object
+// kept across a change of its lighting must be constructed again.
 template <unsigned Features, int MaxLights>
 class exact_light {
 public:
