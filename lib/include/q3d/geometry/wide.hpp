@@ -10,6 +10,7 @@
 #include "q3d/math/bits.hpp"
 #include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
+#include "q3d/math/scaled.hpp"
 
 namespace q3d::geo {
 
@@ -249,6 +250,94 @@ struct squares_parts {
     std::uint32_t r = n - q * d;
     restoring_steps(q, r, d, 14);
     return q + (r >= d - r ? 1u : 0u);
+}
+
+// x^2 for any uint32 x, exactly, from three 16x16 products (x = h * 2^16 + l; h*h, h*l and l*l
+// each below 2^32) and constant 64-bit shifts: no __aeabi_lmul on ARMv6-M. Tested on every target
+// (tests/geometry/test_wide_newton.cpp against the 64-bit product).
+[[nodiscard]] constexpr std::uint64_t square_split(std::uint32_t x) {
+    const std::uint32_t h = x >> 16, l = x & 0xFFFFu;
+    return (std::uint64_t(h * h) << 32) + (std::uint64_t(h * l) << 17) + l * l;
+}
+
+// a * b for any uint32 a and b < 2^16, exactly, from two 16x16 products (a's halves times b).
+[[nodiscard]] constexpr std::uint64_t mul_u32_u16_split(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t((a >> 16) * b) << 16) + (a & 0xFFFFu) * b;
+}
+
+// floor(a * m / 2^16) for any uint32 a, m < 2^16, from two 16x16 products (the low half's product
+// floors once: a = ah * 2^16 + al, ah * m is whole). Below 2^32.
+[[nodiscard]] constexpr std::uint32_t mul_hi16_u32(std::uint32_t a, std::uint32_t m) {
+    return (a >> 16) * m + (((a & 0xFFFFu) * m) >> 16);
+}
+
+// The estimates of isqrt62_newton and unit_fraction14_newton (below), before their exact checks.
+namespace detail {
+// sqrt(s) for 2^58 <= s < 2^62 to within a few units, from inv = rsqrt32(floor(s / 2^30))
+// (1/sqrt(s) = inv.m * 2^-(inv.shift + 15) * (1 + e), |e| < 2^-15.19):
+//   x0 = t * inv * 2^15 (t = floor(s / 2^30)) = sqrt(s) (1 + e), truncated by at most 4;
+//   one Newton step x1 = x0 + (s - x0^2) / (2 sqrt(s)), the division a product by the same inv:
+//   the first-order terms cancel, x1 = sqrt(s) (1 - 1.5 e^2 - ...) (at most 2.3 below), and the
+//   truncations take less than 1 more. So floor(sqrt(s)) - x1 lies in [-1, 3] (measured -1..1,
+//   tests/geometry/test_wide_newton.cpp).
+[[nodiscard]] constexpr std::uint32_t isqrt62_estimate(std::uint64_t s, scaled_u16 inv) {
+    const std::uint32_t t = static_cast<std::uint32_t>(s >> 30);  // in [2^28, 2^32): inv.shift 29..31
+    // x0 = t * m * 2^(15 - shift) = floor(t * m / 2^16) * 2^(31 - shift) (< 2^31 (1 + 2^-15)).
+    const std::uint32_t x0 = mul_hi16_u32(t, inv.m) << (31 - inv.shift);
+    // e = s - x0^2, |e| <= 2 sqrt(s) * 2^15.8 < 2^48; e / 2^17 fits int32.
+    const std::int64_t e = static_cast<std::int64_t>(s) - static_cast<std::int64_t>(square_split(x0));
+    const std::int32_t e17 = static_cast<std::int32_t>(e >> 17);
+    // e * inv / 2 = e * m * 2^-(shift + 16) = floor(e17 * m / 2^16) * 2^(17 - shift); |e17 >> 16| <=
+    // 2^15, so (e17 >> 16) * m fits int32.
+    const std::int32_t p = (e17 >> 16) * static_cast<std::int32_t>(inv.m) +
+                           static_cast<std::int32_t>(((static_cast<std::uint32_t>(e17) & 0xFFFFu) * inv.m) >> 16);
+    return x0 + static_cast<std::uint32_t>(p >> (inv.shift - 17));
+}
+
+// floor(n * 2^14 / d) for 0 <= n <= d within 1/2 + 0.06 below: floor(n * m * 2^-(shift + 1)) from
+// two products, with inv.m * 2^-(inv.shift + 15) ~= 1/d (inv.shift 29..31) to within a relative
+// 2^-15.19 + 2^-29 (then n * m * 2^-(shift + 1) lies within 0.4384 + 2^-14 < 0.44 of n * 2^14 / d, so
+// its floor is the rounded quotient or one less). <= 2^14.
+[[nodiscard]] constexpr std::uint32_t unit_fraction14_estimate(std::uint32_t n, scaled_u16 inv) {
+    return mul_hi16_u32(n, inv.m) >> (inv.shift - 15);
+}
+} // namespace detail
+
+// floor(sqrt(s)) for 2^58 <= s < 2^62 (isqrt62_split's result: the faces' squared lengths) given
+// inv = rsqrt32(floor(s / 2^30)) (math/rsqrt.hpp; the caller keeps it to divide by the root,
+// unit_fraction14_newton): detail::isqrt62_estimate, then d = s - x^2 (exact: square_split, 64-bit
+// additions) moves x one unit at a time until 0 <= d <= 2x, that is x = floor(sqrt(s)). Exact for
+// every s of the range (tests/geometry/test_wide_newton.cpp against isqrt64: boundary sets, every
+// bit length, a seeded sweep), without isqrt62_split's 31 digit steps.
+[[nodiscard]] constexpr std::uint32_t isqrt62_newton(std::uint64_t s, scaled_u16 inv) {
+    std::uint32_t x = detail::isqrt62_estimate(s, inv);
+    std::int64_t d = static_cast<std::int64_t>(s) - static_cast<std::int64_t>(square_split(x));
+    while (d < 0) {  // x^2 > s: (x - 1)^2 = x^2 - 2x + 1
+        --x;
+        d += 2 * std::int64_t(x) + 1;
+    }
+    while (d > 2 * std::int64_t(x)) {  // (x + 1)^2 <= s
+        d -= 2 * std::int64_t(x) + 1;
+        ++x;
+    }
+    return x;
+}
+
+// floor(n * 2^14 / d + 1/2) for 0 <= n <= d (unit_fraction14_split's result) where d =
+// isqrt62_newton(s, inv), 2^29 <= d < 2^31, and inv = rsqrt32(floor(s / 2^30)), so that inv.m *
+// 2^-(inv.shift + 15) ~= 1/sqrt(s) ~= 1/d (relative error < 2^-15.19 from rsqrt32's exhaustively
+// measured bound, + 2^-29): detail::unit_fraction14_estimate q is the rounded quotient or one less,
+// and one exact test picks it: q + 1 iff n * 2^14 / d + 1/2 >= q + 1, i.e. rho = n * 2^15 - u d >= 0
+// with u = 2q + 1 (ties, rho = 0, go up as unit_fraction14_split's). rho in 32-bit words: with d =
+// D * 2^15 + d0 (d0 < 2^15), rho = 2^15 P - Q, P = n - u D, Q = u d0 (< 2^31); |rho| < 4d, so P is
+// small and its wrapped 32-bit value exact, and rho >= 0 iff P >= ceil(Q / 2^15). Three products,
+// no 64-bit word. Exact (tests/geometry/test_wide_newton.cpp against the 64-bit division).
+[[nodiscard]] constexpr std::uint32_t unit_fraction14_newton(std::uint32_t n, std::uint32_t d, scaled_u16 inv) {
+    const std::uint32_t q = detail::unit_fraction14_estimate(n, inv);
+    const std::uint32_t u = 2 * q + 1;
+    const std::int32_t p = q3d::detail::bits_as_int32(n - u * (d >> 15));
+    const std::int32_t ceil_q = static_cast<std::int32_t>((u * (d & 0x7FFFu) + 0x7FFFu) >> 15);
+    return q + (p >= ceil_q ? 1u : 0u);
 }
 
 // The vector (x, y, z) scaled to length 2^frac_bits, each component rounded to nearest (ties toward

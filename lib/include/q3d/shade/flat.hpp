@@ -13,6 +13,7 @@
 #include "q3d/geometry/wide.hpp"
 #include "q3d/math/bits.hpp"
 #include "q3d/math/normalize.hpp"
+#include "q3d/math/rsqrt.hpp"
 #include "q3d/shade/evaluate.hpp"
 #include "q3d/shade/gouraud.hpp"
 #include "q3d/shade/intensity.hpp"
@@ -87,9 +88,12 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
 
 // normalize(vec3_16{n}) (math/normalize.hpp: prescale to [2^29, 2^30), isqrt64 of the squared
 // length, three divisions rounded to nearest with ties away from zero) with the same result from
-// 32-bit operations: geometry/wide.hpp's sum_squares_split (nine 16x16 MULS), isqrt62_split and
-// unit_fraction14_split (|c| <= floor(sqrt(s)) = len, so n <= d holds). Exact
-// (tests/geometry/test_flat_normal.cpp against normalize()).
+// 32-bit products: geometry/wide.hpp's sum_squares_split (nine 16x16 MULS), one rsqrt32 of its top
+// 32 bits, and from it isqrt62_newton (estimate, Newton step, exact correction) and three
+// unit_fraction14_newton (a product by the same reciprocal, checked exactly; |c| <= floor(sqrt(s)) =
+// len, so n <= d holds). No division, no bit loop: on the M0 ~460 instructions a face instead of
+// the digit loops' ~1,210 (./build.sh m0-profile flat bunny: face_unit_normal with its lambda,
+// rsqrt32 and __clzsi2). Exact (tests/geometry/test_flat_normal.cpp against normalize()).
 [[nodiscard]] inline vec3_n face_unit_normal(const std::int32_t n[3]) {
     std::uint32_t mx = 0;
     for (int i = 0; i < 3; ++i) {
@@ -100,10 +104,12 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
     const int sh = clz32(mx) - 2;  // mx <= 2^31: -2..29
     std::int32_t c[3];
     for (int i = 0; i < 3; ++i) c[i] = sh >= 0 ? n[i] * (std::int32_t(1) << sh) : n[i] >> -sh;
-    const std::uint32_t len = geo::isqrt62_split(geo::sum_squares_split(c));  // in [2^29, 2^31)
+    const std::uint64_t s = geo::sum_squares_split(c);                     // in [2^58, 3 * 2^60]
+    const scaled_u16 inv = rsqrt32(static_cast<std::uint32_t>(s >> 30));  // ~2^15 / sqrt(s)
+    const std::uint32_t len = geo::isqrt62_newton(s, inv);                 // in [2^29, 2^31)
     const auto unit = [&](std::int32_t v) {
         const std::uint32_t a = v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
-        const std::int32_t q = static_cast<std::int32_t>(geo::unit_fraction14_split(a, len));  // <= 2^14
+        const std::int32_t q = static_cast<std::int32_t>(geo::unit_fraction14_newton(a, len, inv));  // <= 2^14
         return q2_14::from_raw(static_cast<std::int16_t>(v < 0 ? -q : q));
     };
     return {unit(c[0]), unit(c[1]), unit(c[2])};
