@@ -9,6 +9,7 @@
 
 #include "geo_seed.hpp"
 #include "q3d/math/normalize.hpp"
+#include "q3d/geometry/transform.hpp"
 #include "q3d/shade/flat.hpp"
 
 using namespace q3d;
@@ -74,6 +75,48 @@ TEST(GeometryFlatNormal, CrossProductEqualsTheWideOne) {
         if (HasFatalFailure()) {
             std::printf("seed %u\n", seed);
             return;
+        }
+    }
+}
+
+// face_positions against transform_point_xyz: matrices with small rows (the inline path), with one
+// entry or translation just past the limit (the fallback), and random ones of every magnitude.
+TEST(GeometryFlatNormal, FacePositionsAreTransformPointXyz) {
+    const std::uint32_t seed = geo_test::seed("GeometryFlatNormal.FacePositions");
+    std::mt19937_64 rng(seed);
+    std::int16_t pos[9];
+    const mesh m = [&] {
+        mesh me{};
+        me.positions = pos;
+        me.vertex_count = 3;
+        return me;
+    }();
+    const std::uint32_t idx[3] = {0, 1, 2};
+    for (int i = 0; i < 200000; ++i) {
+        mat4 mv{};
+        const int kind = i % 4;  // 0, 1: small rows; 2: one entry at the limit; 3: any magnitude
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) {
+                const std::int64_t any = static_cast<std::int64_t>(rng()) >> (32 + rng() % 32);
+                const std::int32_t small = static_cast<std::int32_t>(rng() % (1u << 22)) - (1 << 21);
+                const std::int32_t trans = static_cast<std::int32_t>(rng() % (1u << 31)) - (1 << 30);
+                std::int32_t v = kind == 3 ? static_cast<std::int32_t>(any) : (c == 3 ? trans : small);
+                if (kind == 1) v >>= rng() % 20;
+                mv.m[r][c] = q16_16::from_raw(v);
+            }
+        if (kind == 2) {
+            const int r = static_cast<int>(rng() % 3), c = static_cast<int>(rng() % 4);
+            const std::int32_t lim = c == 3 ? (1 << 30) : (1 << 21);
+            mv.m[r][c] = q16_16::from_raw(rng() % 2 ? lim + static_cast<std::int32_t>(rng() % 2) : -lim - static_cast<std::int32_t>(rng() % 2));
+        }
+        for (std::int16_t& p : pos) p = static_cast<std::int16_t>(rng());
+        vec3_16 got[3];
+        shade::face_positions(m, mv, idx, got);
+        for (int v = 0; v < 3; ++v) {
+            const vec3_16 want = transform_point_xyz(mv, pos + 3 * v);
+            ASSERT_EQ(got[v].x.raw(), want.x.raw()) << "seed " << seed << " i " << i;
+            ASSERT_EQ(got[v].y.raw(), want.y.raw()) << "seed " << seed << " i " << i;
+            ASSERT_EQ(got[v].z.raw(), want.z.raw()) << "seed " << seed << " i " << i;
         }
     }
 }

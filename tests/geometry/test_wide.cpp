@@ -116,6 +116,43 @@ TEST(GeometryWide, SplitRoundedRowIsTheWideRow) {
     }
 }
 
+// The usual-row path of dot_32x16_q14_split (every a_i in [-2^21, 2^21), |t| <= 2^30) and its
+// edges: a_i at and beyond the range's ends, t at and beyond +-2^30.
+TEST(GeometryWide, SplitRoundedUsualRowIsTheWideRow) {
+    const std::uint32_t seed = geo_test::seed("GeometryWide.SplitUsualRow");
+    std::mt19937_64 rng(seed);
+    const std::int32_t ends[] = {-(1 << 21) - 1, -(1 << 21), -(1 << 21) + 1, -65537, -65536, -1, 0, 1, 65536, 65537,
+                                 (1 << 21) - 1, 1 << 21};
+    const std::int32_t ts[] = {INT32_MIN, -(1 << 30) - 1, -(1 << 30), -(1 << 30) + 1, 0, (1 << 30) - 1, 1 << 30,
+                               (1 << 30) + 1, INT32_MAX};
+    for (const std::int32_t a : ends)
+        for (const std::int32_t a2 : ends)
+            for (const std::int16_t b : edges16)
+                for (const std::int32_t t : ts) {
+                    const std::int32_t row[3] = {a, a2, a};
+                    const std::int16_t p[3] = {b, b, static_cast<std::int16_t>(-1 - b)};
+                    ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << a << " " << a2 << " " << b << " " << t;
+                    const bool in = a >= -(1 << 21) && a < (1 << 21) && a2 >= -(1 << 21) && a2 < (1 << 21) &&
+                                    t >= -(1 << 30) && t <= (1 << 30);
+                    ASSERT_EQ(geo::row_is_small(row, t), in) << a << " " << a2 << " " << t;
+                }
+    int small = 0;
+    for (int i = 0; i < 1000000; ++i) {
+        const std::int32_t span = i % 2 ? (1 << 21) + 2 : 65538;  // the whole range, or near 1.0
+        const auto ra = [&] { return static_cast<std::int32_t>(rng() % (2 * span + 1)) - span; };
+        const std::int32_t row[3] = {ra(), ra(), ra()};
+        const std::int16_t p[3] = {static_cast<std::int16_t>(rng()), static_cast<std::int16_t>(rng()),
+                                   static_cast<std::int16_t>(rng())};
+        const std::int32_t t = static_cast<std::int32_t>(static_cast<std::int64_t>(rng()) >> (32 + rng() % 32));
+        ASSERT_EQ(geo::dot_32x16_q14_split(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
+        if (geo::row_is_small(row, t)) {
+            ++small;
+            ASSERT_EQ(geo::dot_32x16_q14_small(row, p, t), row_q14_wide(row, p, t)) << "seed " << seed << " i " << i;
+        }
+    }
+    EXPECT_GT(small, 400000) << "the sweep should mostly hit the small path";
+}
+
 TEST(GeometryWide, ShiftToInt32IsTheWideShift) {
     const std::uint32_t seed = geo_test::seed("GeometryWide.ShiftToInt32");
     std::mt19937_64 rng(seed);

@@ -72,6 +72,28 @@ struct dot_parts_32x16 {
     return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
 }
 
+// Whether dot_32x16_q14_small applies: every a_i in [-2^21, 2^21) (matrix entries below 32.0 in
+// magnitude: rotations, moderate scales) and |t| <= 2^30 (one OR of the biased entries).
+[[nodiscard]] constexpr bool row_is_small(const std::int32_t a[3], std::int32_t t) {
+    const std::uint32_t big = 1u << 21;
+    const std::uint32_t rows = (static_cast<std::uint32_t>(a[0]) + big) | (static_cast<std::uint32_t>(a[1]) + big) |
+                               (static_cast<std::uint32_t>(a[2]) + big);
+    return rows < 2 * big && static_cast<std::uint32_t>(t) + (1u << 30) <= (1u << 31);
+}
+
+// dot_32x16_q14's value, floor((dot(a, b) + t * 2^14 + 2^13) / 2^14), for a row with row_is_small
+// (never saturated there): b_i = bh_i * 2^8 + bl_i (bh_i = b_i >> 8, bl_i = b_i & 0xFF), dot = 2^8 H
+// + L with H = sum a_i bh_i (|H| <= 3 * 2^28) and L = sum a_i bl_i (|L| < 3 * 2^29), both int32,
+// and floor((dot + 2^13) / 2^14) = (H + ((L + 2^13) >> 8)) >> 6 (nested floors: the bits below 2^8
+// cannot carry past 2^14); |V - t| < 3 * 2^22 + 1. Six MULS and no range logic, forced inline (the
+// per-face rows of shade/flat.hpp). Exact (tests/geometry/test_wide.cpp against the 64-bit row).
+[[gnu::always_inline]] constexpr inline std::int32_t dot_32x16_q14_small(const std::int32_t a[3],
+                                                                         const std::int16_t b[3], std::int32_t t) {
+    const std::int32_t h = a[0] * (b[0] >> 8) + a[1] * (b[1] >> 8) + a[2] * (b[2] >> 8);
+    const std::int32_t l = a[0] * (b[0] & 0xFF) + a[1] * (b[1] & 0xFF) + a[2] * (b[2] & 0xFF);
+    return t + ((h + ((l + 8192) >> 8)) >> 6);
+}
+
 // sat32(floor((dot(a, b) + t * 2^14 + 2^13) / 2^14)): a q16_16 row times a q2_14 position plus the
 // q16_16 translation t, rounded to nearest (ties toward +infinity, detail::shr_round) and saturated -
 // transform_point's row. With h_i = (a_i >> 16) * b_i and l_i = (a_i & 0xFFFF) * b_i (int32, as in
@@ -81,11 +103,13 @@ struct dot_parts_32x16 {
 // wrapping uint32 sums. Whether V fits int32 is decided from E = sum (h_i >> 3) + (t >> 5) +
 // (mid >> 5): each shift floors by less than 1, so V / 32 lies in [E, E + 6), and for
 // -2^26 <= E <= 2^26 - 7 that puts V in [-2^31, 2^31 - 32]: the wrapped sum is V. Otherwise (a
-// vertex at or near the edge of the q16_16 range) V is summed in 64 bits and saturated. All 32-bit
+// vertex at or near the edge of the q16_16 range) V is summed in 64 bits and saturated. A row with
+// row_is_small (the usual one) takes dot_32x16_q14_small instead, the same value. All 32-bit
 // on ARMv6-M but for that rare case; exact for every input (tests/geometry/test_wide.cpp against the
 // 64-bit form).
 [[nodiscard]] constexpr std::int32_t dot_32x16_q14_split(const std::int32_t a[3], const std::int16_t b[3],
                                                           std::int32_t t) {
+    if (row_is_small(a, t)) return dot_32x16_q14_small(a, b, t);
     const std::uint32_t m16 = 0xFFFFu, m14 = 0x3FFFu;
     const std::int32_t h0 = (a[0] >> 16) * b[0], h1 = (a[1] >> 16) * b[1], h2 = (a[2] >> 16) * b[2];
     const std::int32_t l0 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[0]) & m16) * b[0];

@@ -115,16 +115,40 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
     return {unit(c[0]), unit(c[1]), unit(c[2])};
 }
 
+// The view-space x, y, z of corners i0, i1, i2: transform_point_xyz(model_view, position) each, the
+// same values. When every row of model_view is small (geometry/wide.hpp row_is_small: entries below
+// 32.0, translations within 2^14 units; one check per face) the nine rows are dot_32x16_q14_small,
+// inline (no call and no range logic per row); else transform_point_xyz.
+inline void face_positions(const mesh& m, const mat4& mv, const std::uint32_t idx[3], vec3_16 out[3]) {
+    std::int32_t r[3][3], t[3];
+    bool small = true;
+    for (int k = 0; k < 3; ++k) {
+        for (int j = 0; j < 3; ++j) r[k][j] = mv.m[k][j].raw();
+        t[k] = mv.m[k][3].raw();
+        small = small && geo::row_is_small(r[k], t[k]);
+    }
+    for (int v = 0; v < 3; ++v) {
+        const std::int16_t* p = m.positions + 3 * static_cast<std::size_t>(idx[v]);
+        if (small) {
+            out[v] = {q16_16::from_raw(geo::dot_32x16_q14_small(r[0], p, t[0])),
+                      q16_16::from_raw(geo::dot_32x16_q14_small(r[1], p, t[1])),
+                      q16_16::from_raw(geo::dot_32x16_q14_small(r[2], p, t[2]))};
+        } else {
+            out[v] = transform_point_xyz(mv, p);
+        }
+    }
+}
+
 // The flat intensity of triangle (i0, i1, i2): face normal, centroid, light_at. Per drawn triangle.
 template <unsigned Features, int MaxLights, class Spec>
 [[nodiscard]] inline rgb_intensity face_intensity(const mesh& m, const shade_transform& st,
                                                   const lighting<MaxLights>& lt, const Spec& spec,
                                                   std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
     // View-space x, y, z only (w is not used): 9 rows instead of 12.
-    const auto view = [&](std::uint32_t i) {
-        return transform_point_xyz(st.xf.model_view, m.positions + 3 * static_cast<std::size_t>(i));
-    };
-    const vec3_16 a = view(i0), b = view(i1), c = view(i2);
+    const std::uint32_t idx[3] = {i0, i1, i2};
+    vec3_16 corner[3];
+    face_positions(m, st.xf.model_view, idx, corner);
+    const vec3_16 &a = corner[0], &b = corner[1], &c = corner[2];
     std::int32_t n[3];
     face_cross(a, b, c, n);
     const vec3_n un = face_unit_normal(n);
