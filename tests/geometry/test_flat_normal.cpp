@@ -91,7 +91,6 @@ TEST(GeometryFlatNormal, FacePositionsAreTransformPointXyz) {
         me.vertex_count = 3;
         return me;
     }();
-    const std::uint32_t idx[3] = {0, 1, 2};
     for (int i = 0; i < 200000; ++i) {
         mat4 mv{};
         const int kind = i % 4;  // 0, 1: small rows; 2: one entry at the limit; 3: any magnitude
@@ -110,8 +109,8 @@ TEST(GeometryFlatNormal, FacePositionsAreTransformPointXyz) {
             mv.m[r][c] = q16_16::from_raw(rng() % 2 ? lim + static_cast<std::int32_t>(rng() % 2) : -lim - static_cast<std::int32_t>(rng() % 2));
         }
         for (std::int16_t& p : pos) p = static_cast<std::int16_t>(rng());
-        vec3_16 got[3];
-        shade::face_positions(m, mv, idx, got);
+        const shade::face_corners f = shade::face_positions(m, mv, 0, 1, 2);
+        const vec3_16 got[3] = {f.a, f.b, f.c};
         for (int v = 0; v < 3; ++v) {
             const vec3_16 want = transform_point_xyz(mv, pos + 3 * v);
             ASSERT_EQ(got[v].x.raw(), want.x.raw()) << "seed " << seed << " i " << i;

@@ -12,6 +12,7 @@
 #include "q3d/geometry/vertex.hpp"
 #include "q3d/geometry/wide.hpp"
 #include "q3d/math/bits.hpp"
+#include "q3d/math/clamp.hpp"
 #include "q3d/math/normalize.hpp"
 #include "q3d/math/rsqrt.hpp"
 #include "q3d/shade/evaluate.hpp"
@@ -64,17 +65,29 @@ inline void face_cross_wide(const vec3_16& a, const vec3_16& b, const vec3_16& c
 inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std::int32_t out[3]) {
     // Every coordinate in [-2^30, 2^30): the edges fit int32; every edge in [-2^15, 2^15): products
     // within [-(2^30 - 2^15), 2^30], cross product within +-(2^31 - 2^15): all int32, and no halving
-    // of the edges (that needs 2^31). The same values as face_cross_wide.
-    const std::int32_t p[9] = {a.x.raw(), a.y.raw(), a.z.raw(), b.x.raw(), b.y.raw(), b.z.raw(),
-                               c.x.raw(), c.y.raw(), c.z.raw()};
-    std::uint32_t coords = 0;
-    for (const std::int32_t v : p) coords |= detail::biased30(v);
+    // of the edges (that needs 2^31). The same values as face_cross_wide. Written out (no arrays, no
+    // loops): at -Os on the M0 the arrays lived on the stack, ~270 instructions a face.
+    using detail::biased15;
+    using detail::biased30;
+    const std::int32_t ax = a.x.raw(), ay = a.y.raw(), az = a.z.raw();
+    const std::uint32_t coords = biased30(ax) | biased30(ay) | biased30(az) | biased30(b.x.raw()) |
+                                 biased30(b.y.raw()) | biased30(b.z.raw()) | biased30(c.x.raw()) |
+                                 biased30(c.y.raw()) | biased30(c.z.raw());
     if (coords < (1u << 31)) {
-        const std::int32_t u[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]}, v[3] = {p[6] - p[0], p[7] - p[1], p[8] - p[2]};
-        std::uint32_t edges = 0;
-        for (int k = 0; k < 3; ++k) edges |= detail::biased15(u[k]) | detail::biased15(v[k]);
+        const std::int32_t ux = b.x.raw() - ax, uy = b.y.raw() - ay, uz = b.z.raw() - az;
+        const std::int32_t vx = c.x.raw() - ax, vy = c.y.raw() - ay, vz = c.z.raw() - az;
+        const std::uint32_t edges =
+            biased15(ux) | biased15(uy) | biased15(uz) | biased15(vx) | biased15(vy) | biased15(vz);
         if (edges < (1u << 16)) {
-            std::int32_t n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            const std::int32_t n0 = uy * vz - uz * vy, n1 = uz * vx - ux * vz, n2 = ux * vy - uy * vx;
+            // Below 2^30 in magnitude (the OR of the magnitudes): as is; else halved (rare).
+            if ((abs_u32(n0) | abs_u32(n1) | abs_u32(n2)) < (1u << 30)) {
+                out[0] = n0;
+                out[1] = n1;
+                out[2] = n2;
+                return;
+            }
+            std::int32_t n[3] = {n0, n1, n2};
             std::int32_t mx = 0;
             for (const std::int32_t x : n) mx = (x < 0 ? -x : x) > mx ? (x < 0 ? -x : x) : mx;
             for (; mx >= (std::int32_t(1) << 30); mx /= 2)
@@ -115,28 +128,31 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
     return {unit(c[0]), unit(c[1]), unit(c[2])};
 }
 
+// The view-space x, y, z of a face's corners.
+struct face_corners {
+    vec3_16 a, b, c;
+};
+
 // The view-space x, y, z of corners i0, i1, i2: transform_point_xyz(model_view, position) each, the
 // same values. When every row of model_view is small (geometry/wide.hpp row_is_small: entries below
 // 32.0, translations within 2^14 units; one check per face) the nine rows are dot_32x16_q14_small,
-// inline (no call and no range logic per row); else transform_point_xyz.
-inline void face_positions(const mesh& m, const mat4& mv, const std::uint32_t idx[3], vec3_16 out[3]) {
-    std::int32_t r[3][3], t[3];
-    bool small = true;
-    for (int k = 0; k < 3; ++k) {
-        for (int j = 0; j < 3; ++j) r[k][j] = mv.m[k][j].raw();
-        t[k] = mv.m[k][3].raw();
-        small = small && geo::row_is_small(r[k], t[k]);
-    }
-    for (int v = 0; v < 3; ++v) {
-        const std::int16_t* p = m.positions + 3 * static_cast<std::size_t>(idx[v]);
-        if (small) {
-            out[v] = {q16_16::from_raw(geo::dot_32x16_q14_small(r[0], p, t[0])),
-                      q16_16::from_raw(geo::dot_32x16_q14_small(r[1], p, t[1])),
-                      q16_16::from_raw(geo::dot_32x16_q14_small(r[2], p, t[2]))};
-        } else {
-            out[v] = transform_point_xyz(mv, p);
-        }
-    }
+// inline (no call and no range logic per row); else transform_point_xyz. Built whole (an array of
+// vec3_16 would be zero-filled first: a memset call on the M0).
+[[nodiscard]] inline face_corners face_positions(const mesh& m, const mat4& mv, std::uint32_t i0, std::uint32_t i1,
+                                                 std::uint32_t i2) {
+    const std::int32_t r0[3] = {mv.m[0][0].raw(), mv.m[0][1].raw(), mv.m[0][2].raw()};
+    const std::int32_t r1[3] = {mv.m[1][0].raw(), mv.m[1][1].raw(), mv.m[1][2].raw()};
+    const std::int32_t r2[3] = {mv.m[2][0].raw(), mv.m[2][1].raw(), mv.m[2][2].raw()};
+    const std::int32_t t0 = mv.m[0][3].raw(), t1 = mv.m[1][3].raw(), t2 = mv.m[2][3].raw();
+    const bool small = geo::row_is_small(r0, t0) && geo::row_is_small(r1, t1) && geo::row_is_small(r2, t2);
+    const auto corner = [&](std::uint32_t i) -> vec3_16 {
+        const std::int16_t* p = m.positions + 3 * static_cast<std::size_t>(i);
+        if (!small) return transform_point_xyz(mv, p);
+        return {q16_16::from_raw(geo::dot_32x16_q14_small(r0, p, t0)),
+                q16_16::from_raw(geo::dot_32x16_q14_small(r1, p, t1)),
+                q16_16::from_raw(geo::dot_32x16_q14_small(r2, p, t2))};
+    };
+    return {corner(i0), corner(i1), corner(i2)};
 }
 
 // The flat intensity of triangle (i0, i1, i2): face normal, centroid, light_at. Per drawn triangle.
@@ -145,10 +161,8 @@ template <unsigned Features, int MaxLights, class Spec>
                                                   const lighting<MaxLights>& lt, const Spec& spec,
                                                   std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
     // View-space x, y, z only (w is not used): 9 rows instead of 12.
-    const std::uint32_t idx[3] = {i0, i1, i2};
-    vec3_16 corner[3];
-    face_positions(m, st.xf.model_view, idx, corner);
-    const vec3_16 &a = corner[0], &b = corner[1], &c = corner[2];
+    const face_corners f = face_positions(m, st.xf.model_view, i0, i1, i2);
+    const vec3_16 &a = f.a, &b = f.b, &c = f.c;
     std::int32_t n[3];
     face_cross(a, b, c, n);
     const vec3_n un = face_unit_normal(n);
