@@ -10,6 +10,7 @@
 #include "q3d/math/bits.hpp"
 #include "q3d/math/intdiv.hpp"
 #include "q3d/math/isqrt.hpp"
+#include "q3d/math/scaled.hpp"
 
 namespace q3d::geo {
 
@@ -71,6 +72,28 @@ struct dot_parts_32x16 {
     return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
 }
 
+// Whether dot_32x16_q14_small applies: every a_i in [-2^21, 2^21) (matrix entries below 32.0 in
+// magnitude: rotations, moderate scales) and |t| <= 2^30 (one OR of the biased entries).
+[[nodiscard]] constexpr bool row_is_small(const std::int32_t a[3], std::int32_t t) {
+    const std::uint32_t big = 1u << 21;
+    const std::uint32_t rows = (static_cast<std::uint32_t>(a[0]) + big) | (static_cast<std::uint32_t>(a[1]) + big) |
+                               (static_cast<std::uint32_t>(a[2]) + big);
+    return rows < 2 * big && static_cast<std::uint32_t>(t) + (1u << 30) <= (1u << 31);
+}
+
+// dot_32x16_q14's value, floor((dot(a, b) + t * 2^14 + 2^13) / 2^14), for a row with row_is_small
+// (never saturated there): b_i = bh_i * 2^8 + bl_i (bh_i = b_i >> 8, bl_i = b_i & 0xFF), dot = 2^8 H
+// + L with H = sum a_i bh_i (|H| <= 3 * 2^28) and L = sum a_i bl_i (|L| < 3 * 2^29), both int32,
+// and floor((dot + 2^13) / 2^14) = (H + ((L + 2^13) >> 8)) >> 6 (nested floors: the bits below 2^8
+// cannot carry past 2^14); |V - t| < 3 * 2^22 + 1. Six MULS and no range logic, forced inline (the
+// per-face rows of shade/flat.hpp). Exact (tests/geometry/test_wide.cpp against the 64-bit row).
+[[gnu::always_inline]] constexpr inline std::int32_t dot_32x16_q14_small(const std::int32_t a[3],
+                                                                         const std::int16_t b[3], std::int32_t t) {
+    const std::int32_t h = a[0] * (b[0] >> 8) + a[1] * (b[1] >> 8) + a[2] * (b[2] >> 8);
+    const std::int32_t l = a[0] * (b[0] & 0xFF) + a[1] * (b[1] & 0xFF) + a[2] * (b[2] & 0xFF);
+    return t + ((h + ((l + 8192) >> 8)) >> 6);
+}
+
 // sat32(floor((dot(a, b) + t * 2^14 + 2^13) / 2^14)): a q16_16 row times a q2_14 position plus the
 // q16_16 translation t, rounded to nearest (ties toward +infinity, detail::shr_round) and saturated -
 // transform_point's row. With h_i = (a_i >> 16) * b_i and l_i = (a_i & 0xFFFF) * b_i (int32, as in
@@ -80,11 +103,13 @@ struct dot_parts_32x16 {
 // wrapping uint32 sums. Whether V fits int32 is decided from E = sum (h_i >> 3) + (t >> 5) +
 // (mid >> 5): each shift floors by less than 1, so V / 32 lies in [E, E + 6), and for
 // -2^26 <= E <= 2^26 - 7 that puts V in [-2^31, 2^31 - 32]: the wrapped sum is V. Otherwise (a
-// vertex at or near the edge of the q16_16 range) V is summed in 64 bits and saturated. All 32-bit
+// vertex at or near the edge of the q16_16 range) V is summed in 64 bits and saturated. A row with
+// row_is_small (the usual one) takes dot_32x16_q14_small instead, the same value. All 32-bit
 // on ARMv6-M but for that rare case; exact for every input (tests/geometry/test_wide.cpp against the
 // 64-bit form).
 [[nodiscard]] constexpr std::int32_t dot_32x16_q14_split(const std::int32_t a[3], const std::int16_t b[3],
                                                           std::int32_t t) {
+    if (row_is_small(a, t)) return dot_32x16_q14_small(a, b, t);
     const std::uint32_t m16 = 0xFFFFu, m14 = 0x3FFFu;
     const std::int32_t h0 = (a[0] >> 16) * b[0], h1 = (a[1] >> 16) * b[1], h2 = (a[2] >> 16) * b[2];
     const std::int32_t l0 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a[0]) & m16) * b[0];
@@ -249,6 +274,94 @@ struct squares_parts {
     std::uint32_t r = n - q * d;
     restoring_steps(q, r, d, 14);
     return q + (r >= d - r ? 1u : 0u);
+}
+
+// x^2 for any uint32 x, exactly, from three 16x16 products (x = h * 2^16 + l; h*h, h*l and l*l
+// each below 2^32) and constant 64-bit shifts: no __aeabi_lmul on ARMv6-M. Tested on every target
+// (tests/geometry/test_wide_newton.cpp against the 64-bit product).
+[[nodiscard]] constexpr std::uint64_t square_split(std::uint32_t x) {
+    const std::uint32_t h = x >> 16, l = x & 0xFFFFu;
+    return (std::uint64_t(h * h) << 32) + (std::uint64_t(h * l) << 17) + l * l;
+}
+
+// a * b for any uint32 a and b < 2^16, exactly, from two 16x16 products (a's halves times b).
+[[nodiscard]] constexpr std::uint64_t mul_u32_u16_split(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t((a >> 16) * b) << 16) + (a & 0xFFFFu) * b;
+}
+
+// floor(a * m / 2^16) for any uint32 a, m < 2^16, from two 16x16 products (the low half's product
+// floors once: a = ah * 2^16 + al, ah * m is whole). Below 2^32.
+[[nodiscard]] constexpr std::uint32_t mul_hi16_u32(std::uint32_t a, std::uint32_t m) {
+    return (a >> 16) * m + (((a & 0xFFFFu) * m) >> 16);
+}
+
+// The estimates of isqrt62_newton and unit_fraction14_newton (below), before their exact checks.
+namespace detail {
+// sqrt(s) for 2^58 <= s < 2^62 to within a few units, from inv = rsqrt32(floor(s / 2^30))
+// (1/sqrt(s) = inv.m * 2^-(inv.shift + 15) * (1 + e), |e| < 2^-15.19):
+//   x0 = t * inv * 2^15 (t = floor(s / 2^30)) = sqrt(s) (1 + e), truncated by at most 4;
+//   one Newton step x1 = x0 + (s - x0^2) / (2 sqrt(s)), the division a product by the same inv:
+//   the first-order terms cancel, x1 = sqrt(s) (1 - 1.5 e^2 - ...) (at most 2.3 below), and the
+//   truncations take less than 1 more. So floor(sqrt(s)) - x1 lies in [-1, 3] (measured -1..1,
+//   tests/geometry/test_wide_newton.cpp).
+[[nodiscard]] constexpr std::uint32_t isqrt62_estimate(std::uint64_t s, scaled_u16 inv) {
+    const std::uint32_t t = static_cast<std::uint32_t>(s >> 30);  // in [2^28, 2^32): inv.shift 29..31
+    // x0 = t * m * 2^(15 - shift) = floor(t * m / 2^16) * 2^(31 - shift) (< 2^31 (1 + 2^-15)).
+    const std::uint32_t x0 = mul_hi16_u32(t, inv.m) << (31 - inv.shift);
+    // e = s - x0^2, |e| <= 2 sqrt(s) * 2^15.8 < 2^48; e / 2^17 fits int32.
+    const std::int64_t e = static_cast<std::int64_t>(s) - static_cast<std::int64_t>(square_split(x0));
+    const std::int32_t e17 = static_cast<std::int32_t>(e >> 17);
+    // e * inv / 2 = e * m * 2^-(shift + 16) = floor(e17 * m / 2^16) * 2^(17 - shift); |e17 >> 16| <=
+    // 2^15, so (e17 >> 16) * m fits int32.
+    const std::int32_t p = (e17 >> 16) * static_cast<std::int32_t>(inv.m) +
+                           static_cast<std::int32_t>(((static_cast<std::uint32_t>(e17) & 0xFFFFu) * inv.m) >> 16);
+    return x0 + static_cast<std::uint32_t>(p >> (inv.shift - 17));
+}
+
+// floor(n * 2^14 / d) for 0 <= n <= d within 1/2 + 0.06 below: floor(n * m * 2^-(shift + 1)) from
+// two products, with inv.m * 2^-(inv.shift + 15) ~= 1/d (inv.shift 29..31) to within a relative
+// 2^-15.19 + 2^-29 (then n * m * 2^-(shift + 1) lies within 0.4384 + 2^-14 < 0.44 of n * 2^14 / d, so
+// its floor is the rounded quotient or one less). <= 2^14.
+[[nodiscard]] constexpr std::uint32_t unit_fraction14_estimate(std::uint32_t n, scaled_u16 inv) {
+    return mul_hi16_u32(n, inv.m) >> (inv.shift - 15);
+}
+} // namespace detail
+
+// floor(sqrt(s)) for 2^58 <= s < 2^62 (isqrt62_split's result: the faces' squared lengths) given
+// inv = rsqrt32(floor(s / 2^30)) (math/rsqrt.hpp; the caller keeps it to divide by the root,
+// unit_fraction14_newton): detail::isqrt62_estimate, then d = s - x^2 (exact: square_split, 64-bit
+// additions) moves x one unit at a time until 0 <= d <= 2x, that is x = floor(sqrt(s)). Exact for
+// every s of the range (tests/geometry/test_wide_newton.cpp against isqrt64: boundary sets, every
+// bit length, a seeded sweep), without isqrt62_split's 31 digit steps.
+[[nodiscard]] constexpr std::uint32_t isqrt62_newton(std::uint64_t s, scaled_u16 inv) {
+    std::uint32_t x = detail::isqrt62_estimate(s, inv);
+    std::int64_t d = static_cast<std::int64_t>(s) - static_cast<std::int64_t>(square_split(x));
+    while (d < 0) {  // x^2 > s: (x - 1)^2 = x^2 - 2x + 1
+        --x;
+        d += 2 * std::int64_t(x) + 1;
+    }
+    while (d > 2 * std::int64_t(x)) {  // (x + 1)^2 <= s
+        d -= 2 * std::int64_t(x) + 1;
+        ++x;
+    }
+    return x;
+}
+
+// floor(n * 2^14 / d + 1/2) for 0 <= n <= d (unit_fraction14_split's result) where d =
+// isqrt62_newton(s, inv), 2^29 <= d < 2^31, and inv = rsqrt32(floor(s / 2^30)), so that inv.m *
+// 2^-(inv.shift + 15) ~= 1/sqrt(s) ~= 1/d (relative error < 2^-15.19 from rsqrt32's exhaustively
+// measured bound, + 2^-29): detail::unit_fraction14_estimate q is the rounded quotient or one less,
+// and one exact test picks it: q + 1 iff n * 2^14 / d + 1/2 >= q + 1, i.e. rho = n * 2^15 - u d >= 0
+// with u = 2q + 1 (ties, rho = 0, go up as unit_fraction14_split's). rho in 32-bit words: with d =
+// D * 2^15 + d0 (d0 < 2^15), rho = 2^15 P - Q, P = n - u D, Q = u d0 (< 2^31); |rho| < 4d, so P is
+// small and its wrapped 32-bit value exact, and rho >= 0 iff P >= ceil(Q / 2^15). Three products,
+// no 64-bit word. Exact (tests/geometry/test_wide_newton.cpp against the 64-bit division).
+[[nodiscard]] constexpr std::uint32_t unit_fraction14_newton(std::uint32_t n, std::uint32_t d, scaled_u16 inv) {
+    const std::uint32_t q = detail::unit_fraction14_estimate(n, inv);
+    const std::uint32_t u = 2 * q + 1;
+    const std::int32_t p = q3d::detail::bits_as_int32(n - u * (d >> 15));
+    const std::int32_t ceil_q = static_cast<std::int32_t>((u * (d & 0x7FFFu) + 0x7FFFu) >> 15);
+    return q + (p >= ceil_q ? 1u : 0u);
 }
 
 // The vector (x, y, z) scaled to length 2^frac_bits, each component rounded to nearest (ties toward
