@@ -328,4 +328,51 @@ TEST(RasterPlanes, ShadersWithoutDepthGetNoDepthPlane) {
     EXPECT_GT(with_depth, 0);
 }
 
+// A shader with varyings_used (rasterize.hpp) gets planes only for the varyings it reads: those are
+// the spans every shader gets, the others are 0. Random triangles, every mask of the three varyings.
+struct masked_sink {
+    std::uint32_t mask = 0;
+    std::vector<q3d::span<NV>> spans;
+    void begin_triangle(const vtx&, const vtx&, const vtx&) {}
+    std::uint32_t varyings_used() const { return mask; }
+    void operator()(const q3d::span<NV>& sp) { spans.push_back(sp); }
+};
+
+TEST(RasterPlanes, VaryingsUsedSetsUpOnlyThoseVaryings) {
+    static_assert(q3d::has_varyings_used<masked_sink>::value && !q3d::has_varyings_used<no_depth_sink>::value);
+    std::mt19937 rng(raster_test::seed("VaryingsUsedSetsUpOnlyThoseVaryings"));
+    std::uniform_int_distribution<int> pos(-200, 64 * 16 + 200), val(-32767, 32767);
+    q3d::raster_config cfg;
+    cfg.clip = rect{0, 0, 64, 64};
+    cfg.cull = q3d::cull_mode::none;
+    long checked = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        vtx v[3]{};
+        for (vtx& p : v) {
+            p.x = pos(rng);
+            p.y = pos(rng);
+            p.z = static_cast<std::uint16_t>(std::uniform_int_distribution<int>(0, 65535)(rng));
+            for (int i = 0; i < NV; ++i) p.v[i] = val(rng);
+        }
+        std::vector<q3d::span<NV>> all;
+        ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, [&](const q3d::span<NV>& sp) { all.push_back(sp); }),
+                  q3d::status::ok);
+        masked_sink m;
+        m.mask = static_cast<std::uint32_t>(trial % 8);
+        ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, m), q3d::status::ok);
+        ASSERT_EQ(m.spans.size(), all.size());
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            const q3d::span<NV>&a = all[k], &b = m.spans[k];
+            ASSERT_TRUE(a.y == b.y && a.x0 == b.x0 && a.x1 == b.x1 && a.z == b.z && a.dz == b.dz);
+            for (int i = 0; i < NV; ++i) {
+                const bool used = ((m.mask >> i) & 1u) != 0;
+                EXPECT_EQ(b.v[i], used ? a.v[i] : 0) << "trial " << trial << " varying " << i;
+                EXPECT_EQ(b.dv[i], used ? a.dv[i] : 0) << "trial " << trial << " varying " << i;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000);
+}
+
 } // namespace
