@@ -78,3 +78,34 @@ TEST(ShadeAdaptiveArith, ApproxSqrt64KeepsItsValues) {
         ASSERT_EQ(approx_sqrt64(x), approx_sqrt64_reference(x)) << x;
     }
 }
+
+// The ARMv6-M forms of the bounds' products (mul_u64_split, mul_s64_split, dot3_split), run here on
+// any CPU: the plain C++ products, on boundary values and a seeded sweep of every magnitude.
+TEST(ShadeAdaptiveArith, SplitProductsAreThePlainProducts) {
+    const std::vector<std::uint64_t> v = boundary_values();
+    for (std::uint64_t a : v)
+        for (std::uint64_t b : v) ASSERT_EQ(detail::mul_u64_split(a, b), a * b) << a << " * " << b;
+    std::mt19937_64 rng(shade_test::seed("SplitProductsAreThePlainProducts"));
+    auto signed_value = [&](int max_bits) {  // |value| < 2^max_bits, every magnitude
+        const int bits = static_cast<int>(rng() % static_cast<std::uint64_t>(max_bits + 1));
+        const std::int64_t m = bits == 0 ? 0 : static_cast<std::int64_t>(rng() >> (64 - bits));
+        return (rng() & 1) != 0 ? -m : m;
+    };
+    for (int i = 0; i < 1000000; ++i) {
+        const std::uint64_t a = random_value(rng), b = random_value(rng);
+        ASSERT_EQ(detail::mul_u64_split(a, b), a * b) << a << " * " << b;
+        const std::int64_t x = signed_value(31), y = signed_value(31);  // |x * y| < 2^62
+        ASSERT_EQ(detail::mul_s64_split(x, y), x * y) << x << " * " << y;
+        const std::int32_t p[3] = {static_cast<std::int32_t>(signed_value(17)), static_cast<std::int32_t>(signed_value(17)),
+                                   static_cast<std::int32_t>(signed_value(17))};
+        const std::int32_t q[3] = {static_cast<std::int32_t>(signed_value(31)), static_cast<std::int32_t>(signed_value(18)),
+                                   static_cast<std::int32_t>(signed_value(16))};
+        const std::int64_t w[3] = {signed_value(33), signed_value(17), signed_value(16)};
+        ASSERT_EQ(detail::dot3_split(p, q), std::int64_t(p[0]) * q[0] + std::int64_t(p[1]) * q[1] + std::int64_t(p[2]) * q[2]);
+        ASSERT_EQ(detail::dot3_split(p, w), p[0] * w[0] + p[1] * w[1] + p[2] * w[2]);
+    }
+    for (std::int64_t e : {std::int64_t(-32769), std::int64_t(-32768), std::int64_t(32767), std::int64_t(32768),
+                           std::int64_t(-65536), std::int64_t(65535), std::int64_t(65536), INT64_C(1) << 40})
+        for (std::int64_t f : {std::int64_t(-32768), std::int64_t(32767), std::int64_t(-65535), std::int64_t(65535)})
+            ASSERT_EQ(detail::mul_s64_split(e, f), e * f) << e << " * " << f;
+}

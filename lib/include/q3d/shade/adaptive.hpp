@@ -33,58 +33,70 @@ namespace detail {
 // both operands fit 32 bits, from mul_32x32's inline 16-bit products (~17 instructions; __aeabi_lmul
 // costs ~40), one 32-bit multiply when both fit 16 bits. Other CPUs multiply 64-bit values inline:
 // there it is the plain product (slow_mul64 false), and so are mul_s64 and dot3. The bounds below
-// multiply through these (the same values).
+// multiply through these (the same values). Exact, no overflow beyond the plain product's.
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 inline constexpr bool slow_mul64 = true;  // Thumb-1: no long multiply, 64-bit products are calls
 #else
 inline constexpr bool slow_mul64 = false;
 #endif
-[[nodiscard]] constexpr std::uint64_t mul_u64(std::uint64_t a, std::uint64_t b) {
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+// The split forms (what ARMv6-M runs; tests/shade/test_adaptive_arith.cpp checks them on every CPU).
+[[nodiscard]] constexpr std::uint64_t mul_u64_split(std::uint64_t a, std::uint64_t b) {
     if (((a | b) >> 32) == 0) {
         if (((a | b) >> 16) == 0) return std::uint32_t(a) * std::uint32_t(b);
         const q3d::detail::u64_words p = q3d::detail::mul_32x32(std::uint32_t(a), std::uint32_t(b));
         return (std::uint64_t(p.hi) << 32) | p.lo;
     }
-#endif
     return a * b;
 }
 // The signed product of values whose product fits int64 (every caller's): one 32-bit multiply when
-// both lie in [-2^15, 2^15) (|a * b| <= 2^30), else mul_u64 of the magnitudes.
-[[nodiscard]] constexpr std::int64_t mul_s64(std::int64_t a, std::int64_t b) {
-    if constexpr (!slow_mul64) return a * b;
-    if (std::uint64_t(a + 32768) < 65536u && std::uint64_t(b + 32768) < 65536u)
+// both lie in [-2^15, 2^15) (|a * b| <= 2^30), else mul_u64_split of the magnitudes.
+[[nodiscard]] constexpr std::int64_t mul_s64_split(std::int64_t a, std::int64_t b) {
+    if (std::uint64_t(a) + 32768u < 65536u && std::uint64_t(b) + 32768u < 65536u)  // modular: no overflow
         return std::int32_t(a) * std::int32_t(b);
     const std::uint64_t ua = a < 0 ? 0 - std::uint64_t(a) : std::uint64_t(a);
     const std::uint64_t ub = b < 0 ? 0 - std::uint64_t(b) : std::uint64_t(b);
-    const std::uint64_t p = mul_u64(ua, ub);
+    const std::uint64_t p = mul_u64_split(ua, ub);
     return (a < 0) != (b < 0) ? -static_cast<std::int64_t>(p) : static_cast<std::int64_t>(p);
+}
+[[nodiscard]] constexpr std::uint64_t mul_u64(std::uint64_t a, std::uint64_t b) {
+    if constexpr (slow_mul64) return mul_u64_split(a, b);
+    return a * b;
+}
+[[nodiscard]] constexpr std::int64_t mul_s64(std::int64_t a, std::int64_t b) {
+    if constexpr (slow_mul64) return mul_s64_split(a, b);
+    return a * b;
 }
 // a . b of an int32 vector and an int32 or int64 one (normals, light vectors, sums of normals: every
 // |product| < 2^62), exact in int64: three 32-bit products when every |a_i| < 2^15 and |b_i| < 2^16
-// (each < 2^31; q2_14 normals and their sums of three always are), else mul_s64.
+// (each < 2^31; q2_14 normals and their sums of three always are), else mul_s64_split.
 [[nodiscard, gnu::always_inline]] constexpr std::int64_t dot3_small(const std::int32_t* a, const std::int32_t* b) {
     return std::int64_t(a[0] * b[0]) + std::int64_t(a[1] * b[1]) + std::int64_t(a[2] * b[2]);
 }
 [[nodiscard]] constexpr std::int64_t dot3_wide(const std::int32_t* a, const std::int64_t* b) {
-    return mul_s64(a[0], b[0]) + mul_s64(a[1], b[1]) + mul_s64(a[2], b[2]);
+    return mul_s64_split(a[0], b[0]) + mul_s64_split(a[1], b[1]) + mul_s64_split(a[2], b[2]);
 }
 [[nodiscard, gnu::always_inline]] constexpr std::uint32_t max_bits3(const std::int32_t* v) { return abs_u32(v[0]) | abs_u32(v[1]) | abs_u32(v[2]); }
-[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int32_t* b) {
-    if constexpr (!slow_mul64) return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
+[[nodiscard]] constexpr std::int64_t dot3_split(const std::int32_t* a, const std::int32_t* b) {
     if (max_bits3(a) < (1u << 15) && max_bits3(b) < (1u << 16)) return dot3_small(a, b);
     const std::int64_t wb[3] = {b[0], b[1], b[2]};
     return dot3_wide(a, wb);
 }
-[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int64_t* b) {
-    if constexpr (!slow_mul64) return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    const bool fit = std::uint64_t(b[0] + 65535) < 131071u && std::uint64_t(b[1] + 65535) < 131071u &&
-                     std::uint64_t(b[2] + 65535) < 131071u;
+[[nodiscard]] constexpr std::int64_t dot3_split(const std::int32_t* a, const std::int64_t* b) {
+    const bool fit = std::uint64_t(b[0]) + 65535u < 131071u && std::uint64_t(b[1]) + 65535u < 131071u &&
+                     std::uint64_t(b[2]) + 65535u < 131071u;  // |b_i| < 2^16, in modular arithmetic
     if (fit && max_bits3(a) < (1u << 15)) {
         const std::int32_t nb[3] = {std::int32_t(b[0]), std::int32_t(b[1]), std::int32_t(b[2])};
         return dot3_small(a, nb);
     }
     return dot3_wide(a, b);
+}
+[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int32_t* b) {
+    if constexpr (slow_mul64) return dot3_split(a, b);
+    return std::int64_t(a[0]) * b[0] + std::int64_t(a[1]) * b[1] + std::int64_t(a[2]) * b[2];
+}
+[[nodiscard]] constexpr std::int64_t dot3(const std::int32_t* a, const std::int64_t* b) {
+    if constexpr (slow_mul64) return dot3_split(a, b);
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 // kd * 37 / 32 (the diffuse curvature weight of a light term, 8.8), truncated: in 32 bits for the
