@@ -361,7 +361,41 @@ TEST(ShadeLighting, PackBiasedMatchesPack) {
 }
 
 namespace {
-// light_sum_px (pixel_lighting, the kernels' fast path) against light_at over random unit normals.
+// The per-point formula of directional lights as evaluate.hpp wrote it before the per-draw
+// pixel_lighting (180164e): every light's terms added, the specular gate as a factor, the rounding
+// shifts as shr_round32. The reference light_at and the fast path must both equal.
+std::int32_t shr_round_reference(std::int32_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
+template <unsigned F, int N>
+rgb_intensity light_at_reference(const lighting<N>& lt, const specular_table& spec, vec3_n n) {
+    rgb_intensity acc{lt.ambient[0], lt.ambient[1], lt.ambient[2]};
+    auto dot = [](vec3_n a, vec3_n b) {
+        return std::int32_t(a.x.raw()) * b.x.raw() + std::int32_t(a.y.raw()) * b.y.raw() + std::int32_t(a.z.raw()) * b.z.raw();
+    };
+    if constexpr ((F & feature_two_sided) != 0) {
+        if (dot(n, normal_default) < 0)
+            n = {q2_14::from_raw(static_cast<std::int16_t>(-n.x.raw())), q2_14::from_raw(static_cast<std::int16_t>(-n.y.raw())),
+                 q2_14::from_raw(static_cast<std::int16_t>(-n.z.raw()))};
+    }
+    for (int i = 0; i < lt.dir_count; ++i) {
+        const light_term& t = lt.dir[i];
+        const std::int32_t ndl = dot(n, t.l);
+        const std::uint32_t d = static_cast<std::uint32_t>(std::clamp(shr_round_reference(ndl, 13), 0, 32768));
+        acc.r += (t.kd[0] * d) >> 7;
+        acc.g += (t.kd[1] * d) >> 7;
+        acc.b += (t.kd[2] * d) >> 7;
+        if constexpr ((F & feature_specular) != 0) {
+            const std::int32_t t20 = std::clamp(shr_round_reference(dot(n, t.h), 8), 0, 1 << 20);
+            const std::uint32_t s = specular_lookup_reference(spec, static_cast<std::uint32_t>(t20)) * (ndl > 0 ? 1u : 0u);
+            acc.r += (t.ks[0] * s) >> 7;
+            acc.g += (t.ks[1] * s) >> 7;
+            acc.b += (t.ks[2] * s) >> 7;
+        }
+    }
+    return saturated(acc);
+}
+
+// light_sum_px (pixel_lighting, the kernels' fast path) against light_at, and both against the
+// reference formula, over random unit normals.
 template <unsigned F, int N>
 void expect_sum_px_matches(const lighting<N>& lt, const specular_table& spec, std::uint32_t seed) {
     std::mt19937 rng(seed);
@@ -369,8 +403,10 @@ void expect_sum_px_matches(const lighting<N>& lt, const specular_table& spec, st
     const pixel_lighting<N> pl0 = pixel_lighting_of(lt, spec, 0u), pl1 = pixel_lighting_of(lt, spec, channel_round);
     const std::int32_t p[3] = {0, 0, 0};
     for (int i = 0; i < 200000; ++i) {
-        const vec3_n n = q3d::shade::detail::unit_of(c(rng) << 12, c(rng) << 12, c(rng) << (i & 15));
+        const vec3_n n = q3d::shade::detail::unit_of(c(rng) * 4096, c(rng) * 4096, c(rng) * (1 << (i & 15)));
         const rgb_intensity want = light_at<F>(lt, spec, n, p);
+        const rgb_intensity ref = light_at_reference<F>(lt, spec, n);
+        ASSERT_TRUE(want.r == ref.r && want.g == ref.g && want.b == ref.b) << i;
         const q3d::detail::unit_i32 u{n.x.raw(), n.y.raw(), n.z.raw()};
         const rgb_intensity got = saturated(light_sum_px<F>(pl0, u));
         ASSERT_EQ(got.r, want.r) << i;
