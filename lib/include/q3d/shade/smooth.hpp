@@ -7,6 +7,7 @@
 // Per pixel: 32-bit only (normalize_n, dot products, a table lookup per specular light).
 #pragma once
 #include <cstdint>
+#include <type_traits>
 
 #include "q3d/shade/evaluate.hpp"
 #include "q3d/shade/intensity.hpp"
@@ -39,31 +40,38 @@ template <unsigned Features, int MaxLights, int NV>
 // light_varyings), else the lighting and table themselves. Bias: see pixel_lighting. The fast path
 // copies the lighting when the kernel is constructed (draw.hpp does so per draw): a kernel object
 // kept across a change of its lighting must be constructed again.
+// Only the state its path reads: the pixel_lighting copy on the fast path, the two pointers otherwise.
 template <unsigned Features, int MaxLights>
 class exact_light {
+    static constexpr bool fast = !needs_position(Features);
+    struct source {
+        const lighting<MaxLights>* lt;
+        const specular_table* spec;
+    };
+    using state = std::conditional_t<fast, pixel_lighting<MaxLights>, source>;
+    static constexpr state state_of(const lighting<MaxLights>& lt, const specular_table& spec, std::uint32_t bias) {
+        if constexpr (fast) return pixel_lighting_of(lt, spec, bias);
+        else return source{&lt, &spec};
+    }
+
 public:
     constexpr exact_light(const lighting<MaxLights>& lt, const specular_table& spec, std::uint32_t bias)
-        : lt_(&lt), spec_(&spec), px_(pixel_lighting_of(lt, spec, bias)) {}
+        : s_(state_of(lt, spec, bias)) {}
     // The unsaturated sum start + terms (start = ambient + bias) at varyings vv.
     template <int NV>
     [[nodiscard]] Q3D_SHADE_HOT rgb_intensity sum(const std::uint32_t* vv) const {
-        if constexpr (!needs_position(Features)) {
-            return light_sum_px<Features>(px_, normal_of_varyings(vv));
-        } else {  // light_varyings' saturated value: bias 0 only (combined_shader)
-            return light_varyings<Features, MaxLights, NV>(*lt_, *spec_, vv);
-        }
+        if constexpr (fast) return light_sum_px<Features>(s_, normal_of_varyings(vv));
+        else return at<NV>(vv);  // light_varyings' saturated value: bias 0 only (combined_shader)
     }
     // light_varyings' value: the sum saturated (bias 0).
     template <int NV>
     [[nodiscard]] Q3D_SHADE_HOT rgb_intensity at(const std::uint32_t* vv) const {
-        if constexpr (!needs_position(Features)) return saturated(sum<NV>(vv));
-        else return light_varyings<Features, MaxLights, NV>(*lt_, *spec_, vv);
+        if constexpr (fast) return saturated(sum<NV>(vv));
+        else return light_varyings<Features, MaxLights, NV>(*s_.lt, *s_.spec, vv);
     }
 
 private:
-    const lighting<MaxLights>* lt_;
-    const specular_table* spec_;
-    pixel_lighting<MaxLights> px_;
+    state s_;
 };
 
 template <int NV>
