@@ -139,7 +139,12 @@ sweep_result sweep_against_phong(const char* name, int min_len, int len_range) {
     for (int n : {8, 32, 128}) {
         scene sc(n);
         for (int trial = 0; trial < 400; ++trial) {
-            const random_span rs = make_random_span(rng, 0.6 * u(rng), 0.5, 0.3, min_len, len_range);
+            // One trial in four nearly flat and small (normals within ~0.003, corners within ~0.03
+            // units: the point light turns little along a span): spans that fit one segment, so
+            // every seed takes that path, not only a lucky one.
+            const bool flat = trial % 4 == 0;
+            const random_span rs = make_random_span(rng, (flat ? 0.005 : 0.6) * u(rng), 0.5, flat ? 0.03 : 0.3,
+                                                    min_len, len_range);
             for (std::uint32_t budget : {128u, 256u, 1024u}) {
                 const span_check c = check_span<F>(rs, sc.lt, sc.spec, budget);
                 r.worst_excess = std::max(r.worst_excess, c.excess);
