@@ -110,6 +110,62 @@ TEST(GeometryBandFrame, BandsAreBitIdenticalToTheFullFrameForEveryHeight) {
     }
 }
 
+// A vertex hook with the deferred form (frame_vertex.hpp): counts its varyings calls per vertex.
+struct deferring_vertex {
+    const soup* s;
+    std::vector<int>* calls;
+    [[nodiscard]] clip_vertex<1> operator()(std::uint32_t i) const { return s->verts[i]; }
+    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return s->verts[i].pos; }
+    void varyings(std::uint32_t i, std::int32_t* v) const {
+        ++(*calls)[i];
+        v[0] = s->verts[i].v[0];
+    }
+};
+static_assert(has_deferred_varyings<deferring_vertex>::value);
+
+// Deferred varyings: the same image as the corner loop (full frame and bands), the varyings computed
+// once per frame for exactly the vertices of triangles that reach the triangle hook (past reject and
+// cull), and there before the hook sees them.
+TEST(GeometryBandFrame, DeferredVaryingsOnlyForDrawnTriangles) {
+    const std::uint32_t seed = geo_test::seed("GeometryBandFrame.Deferred");
+    for (std::uint32_t round = 0; round < 12; ++round) {
+        const soup s(seed + round, 70);
+        for (const cull_mode cull : {cull_mode::none, cull_mode::back}) {
+            for (const int lines : {0, 7, 48}) {
+                std::vector<std::uint32_t> image(static_cast<std::size_t>(W * H), 0);
+                std::uint32_t current = 0;
+                std::vector<int> calls(s.verts.size(), 0), reached(s.verts.size(), 0);
+                const auto hook = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, const clip_vertex<1>* v) {
+                    const std::uint32_t i[3] = {i0, i1, i2};
+                    for (int k = 0; k < 3; ++k) {
+                        EXPECT_EQ(v[k].v[0], s.verts[i[k]].v[0]);
+                        reached[i[k]] = 1;
+                    }
+                    current = i0 * 65536u + i1 * 256u + i2;
+                    return true;
+                };
+                painter paint{W, &image, &current};
+                draw_config cfg = make_config(W, H, cull);
+                std::vector<frame_vertex<1>> fv(s.verts.size());
+                deferring_vertex dv{&s, &calls};
+                if (lines == 0) {
+                    ASSERT_EQ(draw_indexed<1>(s.m, cfg, dv, hook, paint, fv.data()), status::ok);
+                } else {
+                    const int bands = (H + lines - 1) / lines;
+                    std::vector<std::uint16_t> bins(band_bin_entries(s.m.triangle_count, bands));
+                    band_frame<1> bf{fv.data(), bins.data(), lines, bands};
+                    for (int y0 = 0; y0 < H; y0 += lines) {
+                        cfg.raster.clip = rect{0, y0, W, y0 + lines < H ? y0 + lines : H};
+                        ASSERT_EQ(draw_indexed<1>(s.m, cfg, dv, hook, paint, &bf), status::ok);
+                    }
+                }
+                ASSERT_EQ(image, render(s, cull, path::per_corner)) << "seed " << seed + round << " lines " << lines;
+                for (std::size_t i = 0; i < calls.size(); ++i) ASSERT_EQ(calls[i], reached[i]) << "vertex " << i;
+            }
+        }
+    }
+}
+
 TEST(GeometryBandFrame, BadListsAreRejectedAndNoListsFallBack) {
     const soup s(7, 10);
     std::vector<frame_vertex<1>> fv(s.verts.size());

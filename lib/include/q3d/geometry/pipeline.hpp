@@ -162,11 +162,14 @@ template <int NV, class TriangleFn, class SpanFn>
 // Steps 2-5 for a triangle of prepared vertices. No plane cuts it: cull on the cached screen positions
 // first (the same area, so the same decision, as draw_polygon's), then the hook, then the rasterizer;
 // no division. Otherwise the clip path above, from the cached clip vertices and codes.
-template <int NV, class TriangleFn, class SpanFn>
-[[nodiscard]] status draw_frame_triangle(const std::uint16_t* idx, const frame_vertex<NV>* fv, const draw_setup& ds,
-                                         TriangleFn& triangle, SpanFn& span) {
+// Deferred varyings (frame_vertex.hpp) are computed here, after the reject or the cull.
+template <int NV, class VertexFn, class TriangleFn, class SpanFn>
+[[nodiscard]] status draw_frame_triangle(const std::uint16_t* idx, frame_vertex<NV>* fv, const draw_setup& ds,
+                                         VertexFn& vertex, TriangleFn& triangle, SpanFn& span) {
     const frame_vertex<NV>&a = fv[idx[0]], &b = fv[idx[1]], &c = fv[idx[2]];
     if (((a.code | b.code | c.code) & code_planes) != 0) {
+        if ((a.code & b.code & c.code & code_planes) != 0) return status::ok;  // outside one plane
+        need_varyings(idx, vertex, fv);
         const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};
         const unsigned code[3] = {a.code & 0x3Fu, b.code & 0x3Fu, c.code & 0x3Fu};  // code_planes
         return draw_clip_triangle(idx, tri, code, ds, triangle, span);
@@ -174,6 +177,7 @@ template <int NV, class TriangleFn, class SpanFn>
     if ((a.code | b.code | c.code) != 0) return status::ok;  // a vertex at W = 0: not drawn
     bool front = false;
     if (!faces_drawn(a, b, c, ds.rc.cull, front)) return status::ok;
+    need_varyings(idx, vertex, fv);
     const clip_vertex<NV> tri[3] = {a.clip, b.clip, c.clip};  // the hook's view (copied after the cull)
     if (!triangle(std::uint32_t(idx[0]), std::uint32_t(idx[1]), std::uint32_t(idx[2]), tri)) return status::ok;
     raster_config fan = ds.rc;
@@ -220,7 +224,7 @@ template <int NV, class VertexFn, class TriangleFn, class SpanFn>
     prepare_vertices(m, ds.vs, vertex, vertices);
     for (std::uint32_t t = 0; t < m.triangle_count; ++t) {
         const status st =
-            geo::draw_frame_triangle(m.indices + 3 * static_cast<std::size_t>(t), vertices, ds, triangle, span);
+            geo::draw_frame_triangle(m.indices + 3 * static_cast<std::size_t>(t), vertices, ds, vertex, triangle, span);
         if (st != status::ok) return st;
     }
     return status::ok;
@@ -250,7 +254,7 @@ template <int NV, class VertexFn, class TriangleFn, class SpanFn>
     bf->last_band = band;
     return geo::walk_band(m, bf->vertices, ds.vs.sub_bits, bf->band_lines, bf->bands, bl, ds.rc.clip.y0,
                           ds.rc.clip.y1, [&](const std::uint16_t* idx) {
-                              return geo::draw_frame_triangle(idx, bf->vertices, ds, triangle, span);
+                              return geo::draw_frame_triangle(idx, bf->vertices, ds, vertex, triangle, span);
                           });
 }
 

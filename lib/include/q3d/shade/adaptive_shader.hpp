@@ -52,21 +52,24 @@ struct adaptive_vertex {
     const specular_table* spec;
 
     [[nodiscard]] clip_vertex<6> operator()(std::uint32_t i) const {
-        const clip_vertex<smooth_varyings<Features>> sv = smooth_vertex<Features>{m, st}(i);
         clip_vertex<6> cv{};
-        cv.pos = sv.pos;
-        for (int c = 0; c < smooth_varyings<Features>; ++c) cv.v[c] = sv.v[c];
+        cv.pos = position(i);
+        varyings(i, cv.v);
+        return cv;
+    }
+    // The two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
+    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return smooth_vertex<Features>{m, st}.position(i); }
+    void varyings(std::uint32_t i, std::int32_t* v) const {
+        smooth_vertex<Features>{m, st}.varyings(i, v);
         if constexpr (!needs_position(Features)) {
-            const vec3_n n{q2_14::from_raw(static_cast<std::int16_t>(sv.v[0])),
-                           q2_14::from_raw(static_cast<std::int16_t>(sv.v[1])),
-                           q2_14::from_raw(static_cast<std::int16_t>(sv.v[2]))};
+            const vec3_n n{q2_14::from_raw(static_cast<std::int16_t>(v[0])), q2_14::from_raw(static_cast<std::int16_t>(v[1])),
+                           q2_14::from_raw(static_cast<std::int16_t>(v[2]))};
             const std::int32_t p[3] = {0, 0, 0};
             const rgb_intensity I = light_at<Features>(*lt, *spec, n, p);
-            cv.v[3] = static_cast<std::int32_t>((I.r + 256u) >> 9);  // 8.16 -> 8.7, rounded
-            cv.v[4] = static_cast<std::int32_t>((I.g + 256u) >> 9);
-            cv.v[5] = static_cast<std::int32_t>((I.b + 256u) >> 9);
+            v[3] = static_cast<std::int32_t>((I.r + 256u) >> 9);  // 8.16 -> 8.7, rounded
+            v[4] = static_cast<std::int32_t>((I.g + 256u) >> 9);
+            v[5] = static_cast<std::int32_t>((I.b + 256u) >> 9);
         }
-        return cv;
     }
 };
 

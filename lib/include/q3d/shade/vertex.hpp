@@ -126,6 +126,18 @@ struct smooth_vertex {
             return {pos, {n.x.raw(), n.y.raw(), n.z.raw()}};
         }
     }
+    // The same in two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
+    [[nodiscard]] constexpr vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i); }
+    constexpr void varyings(std::uint32_t i, std::int32_t* v) const {
+        const vec3_n n = view_normal(*m, *st, i);
+        v[0] = n.x.raw();
+        v[1] = n.y.raw();
+        v[2] = n.z.raw();
+        if constexpr (nv == 6) {
+            const view_point p = view_position(*m, *st, i);
+            for (int c = 0; c < 3; ++c) v[3 + c] = p.varying[c];
+        }
+    }
 };
 
 // Vertex hook of gouraud: the lighting formula evaluated at the vertex, as 8.7 intensities.
@@ -137,18 +149,30 @@ struct gouraud_vertex {
     const Spec* spec;
 
     [[nodiscard]] clip_vertex<gouraud_varyings> operator()(std::uint32_t i) const {
-        const vec4_16 pos = transform_vertex(st->xf.mvp, *m, i);
+        const rgb_intensity I = lit(i);
+        // Built whole (no value-initialised temporary: a memset call per vertex on the M0).
+        return {position(i),
+                {static_cast<std::int32_t>((I.r + 256u) >> 9), static_cast<std::int32_t>((I.g + 256u) >> 9),
+                 static_cast<std::int32_t>((I.b + 256u) >> 9)}};
+    }
+    // The same in two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
+    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i); }
+    void varyings(std::uint32_t i, std::int32_t* v) const {
+        const rgb_intensity I = lit(i);
+        v[0] = static_cast<std::int32_t>((I.r + 256u) >> 9);  // 8.16 -> 8.7, rounded
+        v[1] = static_cast<std::int32_t>((I.g + 256u) >> 9);
+        v[2] = static_cast<std::int32_t>((I.b + 256u) >> 9);
+    }
+
+private:
+    [[nodiscard]] rgb_intensity lit(std::uint32_t i) const {
         const vec3_n n = view_normal(*m, *st, i);
         std::int32_t p[3] = {0, 0, 0};
         if constexpr (needs_position(Features)) {
             const view_point vp = view_position(*m, *st, i);
             for (int c = 0; c < 3; ++c) p[c] = vp.kernel[c];
         }
-        const rgb_intensity I = light_at<Features>(*lt, *spec, n, p);
-        // Built whole (no value-initialised temporary: a memset call per vertex on the M0).
-        return {pos,
-                {static_cast<std::int32_t>((I.r + 256u) >> 9), static_cast<std::int32_t>((I.g + 256u) >> 9),
-                 static_cast<std::int32_t>((I.b + 256u) >> 9)}};
+        return light_at<Features>(*lt, *spec, n, p);
     }
 };
 
