@@ -27,13 +27,11 @@ class depth_buffer : public row_view<std::uint16_t> {
 public:
     using row_view<std::uint16_t>::row_view;
 
-    // Sets every entry of the view (all rows, `width` entries each) to `value`. No-op on an invalid view.
-    constexpr void clear(std::uint16_t value = 0xFFFF) {
+    // Sets every entry of the view (all rows, `width` entries each) to `value`, a word at a time
+    // (detail::fill16). No-op on an invalid view.
+    void clear(std::uint16_t value = 0xFFFF) {
         if (validate() != status::ok) return;
-        for (int y = origin_y(); y < origin_y() + height(); ++y) {
-            std::uint16_t* r = row(y);
-            for (int x = 0; x < width(); ++x) r[x] = value;
-        }
+        for (int y = origin_y(); y < origin_y() + height(); ++y) detail::fill16(row(y), width(), value, value);
     }
 };
 

@@ -61,6 +61,71 @@ struct has_direct_rows<T, std::void_t<decltype(std::declval<T&>().direct_row(0))
 template <class T>
 inline constexpr bool has_direct_rows_v = has_direct_rows<T>::value;
 
+namespace detail {
+
+#if defined(__GNUC__)
+// A 32-bit word that may alias any object (GCC and Clang), so fill16 can store two 16-bit entries as one
+// without breaking strict aliasing.
+using alias_word = std::uint32_t __attribute__((__may_alias__));
+
+// Stores w to the `count` 4-byte aligned words from `at`, eight a turn.
+inline void fill_words(void* at, unsigned count, std::uint32_t w) {
+    auto* p = static_cast<alias_word*>(at);
+    alias_word* const stop8 = p + (count & ~7u);
+    alias_word* const stop = p + count;
+    // Hides w's value from the optimiser: when it knows w is one byte repeated (0xFFFF depth, black) GCC
+    // turns these loops into a memset call, which leaves the cost to the C library (newlib-nano's is no
+    // faster on the M0: ~0.9 instructions an entry, and the call).
+    __asm__("" : "+r"(w));
+    for (; p != stop8; p += 8) {
+        p[0] = w;
+        p[1] = w;
+        p[2] = w;
+        p[3] = w;
+        p[4] = w;
+        p[5] = w;
+        p[6] = w;
+        p[7] = w;
+    }
+    for (; p != stop; ++p) *p = w;
+}
+#endif
+
+// Sets d[0, n) (nothing for n <= 0) to c, whose 16 bits are `bits`: one 16-bit store for a leading entry
+// that is 2- but not 4-byte aligned, one for a trailing odd entry, and 32-bit stores of the pair in
+// between. On a Cortex-M0 that is ~0.8 instructions an entry, against ~2.3 for 16-bit stores four a turn
+// and 6 for one a turn (GCC -Os). The word is bits | bits << 16, the same on either endianness.
+template <class T>
+void fill16(T* d, int n, T c, std::uint16_t bits) {
+    static_assert(sizeof(T) == 2, "fill16 stores 16-bit entries");
+    if (n <= 0) return;
+#if defined(__GNUC__)
+    auto un = static_cast<unsigned>(n);
+    if ((reinterpret_cast<std::uintptr_t>(d) & 2u) != 0) {
+        *d++ = c;
+        --un;
+    }
+    if ((un & 1u) != 0) d[un - 1] = c;
+    fill_words(d, un / 2, bits * 0x10001u);
+#else
+    static_cast<void>(bits);
+    for (int i = 0; i < n; ++i) d[i] = c;
+#endif
+}
+
+// Pixel formats fill16 takes: 16 bits held as a uint16_t `v` (rgb565, rgb565_be).
+template <class F, class = void>
+struct is_word_fillable : std::false_type {};
+
+template <class F>
+struct is_word_fillable<F, std::enable_if_t<std::is_same_v<decltype(F::v), std::uint16_t>>>
+    : std::bool_constant<sizeof(F) == 2> {};
+
+template <class F>
+inline constexpr bool is_word_fillable_v = is_word_fillable<F>::value;
+
+} // namespace detail
+
 // A view over caller-owned entries holding rows [y0, y0 + height) of a frame `width` entries wide. A full
 // buffer has y0 = 0 and height = frame height; a band buffer moves y0 from band to band. It is the
 // geometry that framebuffer (colour) and depth_buffer (depth.hpp) share.
@@ -108,18 +173,23 @@ public:
         Format* d = this->row(y) + x;
         for (int i = 0; i < n; ++i) d[i] = src[i];
     }
-    // Four pixels a turn: clears and flat spans are whole rows, and the loop's compare and branch cost
-    // more than a store on a Cortex-M0.
-    constexpr void fill_span(int x, int y, int n, Format c) {
+    // 16-bit formats (rgb565, rgb565_be) a word at a time (detail::fill16): clears and flat spans are
+    // whole rows. Others four pixels a turn: the loop's compare and branch cost more than a store on a
+    // Cortex-M0.
+    void fill_span(int x, int y, int n, Format c) {
         Format* d = this->row(y) + x;
-        Format* const end = d + n;
-        for (; end - d >= 4; d += 4) {
-            d[0] = c;
-            d[1] = c;
-            d[2] = c;
-            d[3] = c;
+        if constexpr (detail::is_word_fillable_v<Format>) {
+            detail::fill16(d, n, c, c.v);
+        } else {
+            Format* const end = d + n;
+            for (; end - d >= 4; d += 4) {
+                d[0] = c;
+                d[1] = c;
+                d[2] = c;
+                d[3] = c;
+            }
+            for (; d != end; ++d) *d = c;
         }
-        for (; d != end; ++d) *d = c;
     }
 };
 
