@@ -166,6 +166,28 @@ TEST(GeometryBandFrame, DeferredVaryingsOnlyForDrawnTriangles) {
     }
 }
 
+// Later bands of a frame skip the index validation only for the mesh the first band validated: a
+// band drawn with another mesh (here one with a bad index) starts a new frame and is validated.
+TEST(GeometryBandFrame, AnotherMeshOnALaterBandIsValidated) {
+    const soup s(11, 30);
+    soup bad(12, 30);
+    bad.idx[4] = static_cast<std::uint16_t>(bad.verts.size());  // out of range
+    std::vector<frame_vertex<1>> fv(std::max(s.verts.size(), bad.verts.size()));
+    const int lines = 8, bands = (H + lines - 1) / lines;
+    std::vector<std::uint16_t> bins(band_bin_entries(30, bands));
+    band_frame<1> bf{fv.data(), bins.data(), lines, bands};
+    span_sink sink(W, H);
+    const auto vs = [&](std::uint32_t i) { return s.verts[i]; };
+    const auto vb = [&](std::uint32_t i) { return bad.verts[i]; };
+    draw_config cfg = make_config(W, H);
+    cfg.raster.clip = rect{0, 0, W, lines};
+    ASSERT_EQ(draw_indexed<1>(s.m, cfg, vs, accept_all{}, sink, &bf), status::ok);
+    cfg.raster.clip = rect{0, lines, W, 2 * lines};
+    EXPECT_EQ(draw_indexed<1>(bad.m, cfg, vb, accept_all{}, sink, &bf), status::bad_argument);
+    cfg.raster.clip = rect{0, 2 * lines, W, 3 * lines};
+    EXPECT_EQ(draw_indexed<1>(s.m, cfg, vs, accept_all{}, sink, &bf), status::ok);
+}
+
 TEST(GeometryBandFrame, BadListsAreRejectedAndNoListsFallBack) {
     const soup s(7, 10);
     std::vector<frame_vertex<1>> fv(s.verts.size());

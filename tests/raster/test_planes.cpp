@@ -2,7 +2,8 @@
 // span (start + k * step, modulo 2^32) against the exact plane in double, for random, steep and
 // range-spanning triangles. Asserted bounds (plane.hpp), in raw 16.16 LSB with d = |x - rx| + |y - ry|
 // the distance to the reference pixel (the one holding vertex a):
-//   varyings: |got - exact| <= 0.5 * (1 + d)
+//   varyings: |got - exact| <= 0.5 * (1 + d) with raster_config::exact_varyings (and on the 64-bit
+//             path), <= 1.126 + 0.626 * d with the fast varying planes (plane32.hpp make_plane_fast)
 //   depth:    0 <= got - exact <= 1 + ex + ey + 1 (the bias keeps it at or above the exact value)
 #include <gtest/gtest.h>
 
@@ -37,16 +38,23 @@ plane_d exact_plane(const vtx& a, const vtx& b, const vtx& c, double va, double 
 
 struct worst {
     double var_err = 0, var_ratio = 0, z_below = 0, z_above = 0, z_ratio = 0;
+    double fast_err = 0, fast_ratio = 0;  // the fast varying planes (make_plane_fast)
 };
 
-// Rasterizes abc into `clip` and checks the first and last pixel of every span, on both set-up paths.
+// The fast planes' bound at d steps from the reference pixel (plane32.hpp).
+double fast_bound(double d) { return 1.126 + 0.626 * d; }
+
+// Rasterizes abc into `clip` and checks the first and last pixel of every span, on the three set-up
+// paths: 32-bit with fast varying planes (the default), 32-bit exact, 64-bit.
 void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, worst& w) {
-    for (bool wide : {false, true}) {
+    for (int path = 0; path < 3; ++path) {
+    const bool wide = path == 2, fast = path == 0;
     q3d::raster_config cfg;
     cfg.sub_bits = n;
     cfg.clip = clip;
     cfg.cull = q3d::cull_mode::none;
     cfg.wide_setup = wide;
+    cfg.exact_varyings = !fast;
     const double s = double(1 << n);
     const plane_d pz = exact_plane(a, b, c, a.z, b.z, c.z);
     plane_d pv[NV];
@@ -73,6 +81,12 @@ void check_triangle(const vtx& a, const vtx& b, const vtx& c, int n, rect clip, 
                                         static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(sp.dv[i]);
                 const double got = double(static_cast<std::int32_t>(u));
                 const double err = std::fabs(got - pv[i].at(cx, cy) * 65536.0);
+                if (fast) {
+                    w.fast_err = std::max(w.fast_err, err);
+                    w.fast_ratio = std::max(w.fast_ratio, err / fast_bound(d));
+                    ASSERT_LE(err, fast_bound(d)) << "fast varying " << i << " at " << x << "," << sp.y;
+                    continue;
+                }
                 w.var_err = std::max(w.var_err, err);
                 w.var_ratio = std::max(w.var_ratio, err / (0.5 * (1 + d)));
                 ASSERT_LE(err, 0.5 * (1 + d)) << "varying " << i << " at " << x << "," << sp.y;
@@ -105,8 +119,9 @@ TEST(RasterPlanes, RandomTrianglesWithinBound) {
                                make(p(rng), p(rng), rng, i % 2), n, rect{-5, -5, 140, 140}, w);
         }
     }
-    std::printf("random: worst varying error %.1f LSB (%.2f of bound), depth error %.1f..%.1f LSB (%.2f of bound)\n",
-                w.var_err, w.var_ratio, w.z_below, w.z_above, w.z_ratio);
+    std::printf("random: worst varying error %.1f LSB (%.2f of bound), fast planes %.1f LSB (%.2f of bound), depth "
+                "error %.1f..%.1f LSB (%.2f of bound)\n",
+                w.var_err, w.var_ratio, w.fast_err, w.fast_ratio, w.z_below, w.z_above, w.z_ratio);
 }
 
 TEST(RasterPlanes, SteepGradientsWrapButStayExact) {
@@ -127,7 +142,8 @@ TEST(RasterPlanes, SteepGradientsWrapButStayExact) {
         }
     }
     EXPECT_TRUE(wrapped) << "the sweep should include steps beyond the int32 16.16 range";
-    std::printf("steep: worst varying error %.1f LSB, depth error %.1f..%.1f LSB\n", w.var_err, w.z_below, w.z_above);
+    std::printf("steep: worst varying error %.1f LSB, fast planes %.1f LSB (%.2f of bound), depth error %.1f..%.1f LSB\n",
+                w.var_err, w.fast_err, w.fast_ratio, w.z_below, w.z_above);
 }
 
 TEST(RasterPlanes, LongestSpansAcrossTheWholeRange) {
@@ -145,9 +161,10 @@ TEST(RasterPlanes, LongestSpansAcrossTheWholeRange) {
             check_triangle(a, b, c, n, rect{-r, -r, r, r}, w);
         }
         EXPECT_LT(w.var_err, 65536.0 / 4) << n;
+        EXPECT_LT(w.fast_err, 65536.0 / 3) << n;  // 1.126 + 0.626 * 2 (2R + 2) < 2^14.33
         EXPECT_LT(w.z_above, 65536.0 / 2) << n;
-        std::printf("sub_bits %d whole range: worst varying error %.0f LSB (2^-16), depth %.0f LSB\n", n, w.var_err,
-                    w.z_above);
+        std::printf("sub_bits %d whole range: worst varying error %.0f LSB (2^-16), fast planes %.0f, depth %.0f LSB\n",
+                    n, w.var_err, w.fast_err, w.z_above);
     }
 }
 
@@ -183,6 +200,7 @@ std::vector<std::int64_t> spans_of(const vtx& a, const vtx& b, const vtx& c, int
     cfg.clip = clip;
     cfg.cull = q3d::cull_mode::none;
     cfg.wide_setup = wide;
+    cfg.exact_varyings = true;  // the fast varying planes exist on the 32-bit path only
     std::vector<std::int64_t> out;
     const q3d::status st = q3d::rasterize_triangle(a, b, c, cfg, [&](const q3d::span<NV>& sp) {
         out.insert(out.end(), {sp.y, sp.x0, sp.x1, sp.z, sp.dz});
@@ -266,6 +284,119 @@ TEST(RasterPlanes, ReciprocalPlanesEqualDividedPlanes) {
     }
     std::printf("reciprocal planes: %ld planes equal to the divided ones\n", checked);
     EXPECT_GT(checked, 50000);
+}
+
+// make_plane_fast directly against the exact plane (long double): each step within 0.626 LSB of
+// 2^-16, the base within 1.126, whenever its guard lets it answer; the guard refuses only steep planes
+// (a step of 2^(15-N) units a pixel or more), and then make_triangle_planes sets the plane up exactly.
+TEST(RasterPlanes, FastPlanesWithinTheirBound) {
+    std::mt19937 rng(seed("RasterPlanes.Fast"));
+    long taken = 0, refused = 0, refused_gentle = 0;
+    double worst_step = 0, worst_base = 0;
+    for (int n = 4; n <= 8; ++n) {
+        for (int k = 1; k <= 13; ++k) {
+            std::uniform_int_distribution<std::int32_t> off(0, std::int32_t(1) << k), pos(-70000, 70000);
+            for (int i = 0; i < 300; ++i) {
+                const std::int32_t x0 = pos(rng), y0 = pos(rng);
+                const vtx a = make(x0 + off(rng), y0 + off(rng), rng, i % 4 == 0);
+                vtx b = make(x0 + off(rng), y0 + off(rng), rng, false),
+                    c = make(x0 + off(rng), y0 + (i % 5 == 0 ? off(rng) % 3 : off(rng)), rng, false);
+                for (int j = 0; j < NV; ++j) {  // differences from full range down to a few units
+                    b.v[j] = a.v[j] + (b.v[j] - a.v[j]) / (1 << (i % 14));
+                    c.v[j] = a.v[j] + (c.v[j] - a.v[j]) / (1 << (i % 14));
+                }
+                const std::int32_t ex = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+                const std::int32_t ey = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
+                if (!q3d::detail::setup_fits32(ex, ey, n)) continue;
+                const std::int64_t area2 = q3d::triangle_area2(a, b, c);
+                if (area2 == 0) continue;
+                const auto f = q3d::detail::make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y,
+                                                               static_cast<std::int32_t>(area2), n);
+                for (int j = 0; j < NV; ++j) {
+                    const long double d1 = b.v[j] - a.v[j], d2 = c.v[j] - a.v[j];
+                    const long double A = static_cast<long double>(area2), S = std::ldexp(1.0L, n);
+                    const long double gx = (d1 * f.e2y - d2 * f.e1y) / A, gy = (d2 * f.e1x - d1 * f.e2x) / A;
+                    const long double tx = gx * S * 65536, ty = gy * S * 65536;  // per pixel, 16 fraction bits
+                    q3d::detail::plane p{};
+                    if (!q3d::detail::make_plane_fast(f, a.v[j], b.v[j], c.v[j], p)) {
+                        ++refused;
+                        const long double limit = std::ldexp(1.0L, 31 - n) - 2;  // the guard, with its rounding
+                        refused_gentle += std::fabs(tx) < limit && std::fabs(ty) < limit;
+                        continue;
+                    }
+                    ++taken;
+                    const long double sx = static_cast<std::int32_t>(p.step_x), sy = static_cast<std::int32_t>(p.step_y);
+                    worst_step = std::max({worst_step, double(std::fabs(sx - tx)), double(std::fabs(sy - ty))});
+                    const long double base = a.v[j] * 65536.0L + (gx * f.ox + gy * f.oy) * 65536;
+                    const long double got = static_cast<std::int32_t>(p.base);
+                    // base modulo 2^32, compared as the nearest representative
+                    long double diff = std::fmod(got - base, 4294967296.0L);
+                    if (diff > 2147483648.0L) diff -= 4294967296.0L;
+                    if (diff < -2147483648.0L) diff += 4294967296.0L;
+                    worst_base = std::max(worst_base, double(std::fabs(diff)));
+                    ASSERT_LE(std::fabs(sx - tx), 0.626L) << "n " << n << " values " << a.v[j] << " " << b.v[j] << " " << c.v[j];
+                    ASSERT_LE(std::fabs(sy - ty), 0.626L);
+                    ASSERT_LE(std::fabs(diff), 1.126L);
+                }
+            }
+        }
+    }
+    std::printf("fast planes: %ld taken, %ld refused (%ld of them below the guard's limit); worst step error %.3f, "
+                "base %.3f LSB of 2^-16\n", taken, refused, refused_gentle, worst_step, worst_base);
+    EXPECT_GT(taken, 20000);
+    EXPECT_GT(refused, 0);             // steep planes are in the sweep
+    EXPECT_EQ(refused_gentle, 0);      // and only those are refused
+}
+
+// What gouraud_shader relies on to skip its clamp: at every covered pixel, on every set-up path, a
+// varying lies between its vertex values up to 0.31 units, so 8.7 intensities in [0, 32640] plus half
+// an LSB (64 units) shift to 0..255. Random, thin and whole-range triangles, extreme intensities.
+TEST(RasterPlanes, VertexRangeHoldsAtEveryPixel) {
+    std::mt19937 rng(seed("RasterPlanes.VertexRange"));
+    std::uniform_int_distribution<int> pick(0, 3), mid(0, 32640);
+    long pixels = 0;
+    double worst = 0;
+    for (int n = 4; n <= 8; ++n) {
+        const std::int64_t lim = q3d::max_vertex_raw(n), s = std::int64_t(1) << n;
+        for (int i = 0; i < 240; ++i) {
+            const std::int64_t range = i % 8 == 0 ? lim : (s << (i % 12));
+            std::uniform_int_distribution<std::int64_t> p(-range, range), thin(0, 2 * s);
+            vtx v[3]{};
+            for (int j = 0; j < 3; ++j) {
+                v[j].x = static_cast<std::int32_t>(p(rng));
+                v[j].y = static_cast<std::int32_t>(j == 2 && i % 3 == 0 ? v[1].y + thin(rng) : p(rng));
+                for (int c = 0; c < NV; ++c) {
+                    const int k = pick(rng);
+                    v[j].v[c] = k == 0 ? 0 : (k == 1 ? 32640 : mid(rng));
+                }
+            }
+            for (int path = 0; path < 3; ++path) {
+                q3d::raster_config cfg;
+                cfg.sub_bits = n;
+                cfg.clip = rect{-40, -40, 60, 60};
+                cfg.cull = q3d::cull_mode::none;
+                cfg.wide_setup = path == 2;
+                cfg.exact_varyings = path == 1;
+                const q3d::status st = q3d::rasterize_triangle(v[0], v[1], v[2], cfg, [&](const q3d::span<NV>& sp) {
+                    for (int c = 0; c < NV; ++c) {
+                        const int lo = std::min({v[0].v[c], v[1].v[c], v[2].v[c]}), hi = std::max({v[0].v[c], v[1].v[c], v[2].v[c]});
+                        std::uint32_t u = static_cast<std::uint32_t>(sp.v[c]);
+                        for (int x = sp.x0; x < sp.x1; ++x, u += static_cast<std::uint32_t>(sp.dv[c])) {
+                            const double got = static_cast<std::int32_t>(u) / 65536.0;
+                            const double out = std::max(lo - got, got - hi);
+                            worst = std::max(worst, out);
+                            ASSERT_LE(out, 0.31) << "n " << n << " path " << path << " at " << x << "," << sp.y;
+                            ASSERT_LE((u + (1u << 22)) >> 23, 255u);
+                            ++pixels;
+                        }
+                    }
+                });
+                ASSERT_EQ(st, q3d::status::ok);
+            }
+        }
+    }
+    std::printf("vertex range: %ld pixel values, worst %.5f units outside the vertex values\n", pixels, worst);
+    EXPECT_GT(pixels, 100000);
 }
 
 TEST(RasterPlanes, SetupFits32Limits) {

@@ -36,6 +36,12 @@ struct band_frame {
     int band_lines = 0;                    // rows per band (render_bands' band_lines)
     int bands = 0;                         // bands per frame: ceil(frame height / band_lines)
     int last_band = -1;                    // set by the draw: the band drawn last (-1: none yet)
+    // Set by the draw at a frame's first band: the mesh its indices were validated for. A later band
+    // of the same mesh skips validate_indices (a pass over every index, ~90 k Cortex-M0 instructions
+    // for the bunny: per band it was a third of the 8-line bands' overhead); another mesh starts a
+    // new frame (vertex pass, binning, validation).
+    const std::uint16_t* mesh_indices = nullptr;
+    std::uint32_t mesh_vertices = 0, mesh_triangles = 0;
 };
 
 [[nodiscard]] constexpr std::size_t band_bin_entries(std::uint32_t triangle_count, int bands) {

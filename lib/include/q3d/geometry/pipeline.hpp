@@ -131,8 +131,10 @@ struct draw_setup {
 };
 
 // Validation and per-draw constants. `empty` is set when the clip rectangle misses the viewport.
-[[nodiscard]] inline status make_draw_setup(const mesh& m, const draw_config& cfg, draw_setup& out, bool& empty) {
-    status s = validate_indices(m);
+// validate: false only where the same mesh's indices were validated earlier in the frame (bands).
+[[nodiscard]] inline status make_draw_setup(const mesh& m, const draw_config& cfg, draw_setup& out, bool& empty,
+                                            bool validate = true) {
+    status s = validate ? validate_indices(m) : status::ok;
     if (s != status::ok) return s;
     out.vs.vp = viewport{cfg.viewport_x, cfg.viewport_y, cfg.width, cfg.height};
     out.vs.sub_bits = cfg.raster.sub_bits;
@@ -240,16 +242,22 @@ template <int NV, class VertexFn, class TriangleFn, class SpanFn>
         return draw_indexed<NV>(m, cfg, vertex, triangle, span, static_cast<clip_vertex<NV>*>(nullptr));
     if (bf->bins == nullptr) return draw_indexed<NV>(m, cfg, vertex, triangle, span, bf->vertices);
     if (bf->band_lines <= 0 || bf->bands <= 0 || m.triangle_count > 65535u) return status::bad_argument;
-    geo::draw_setup ds{};
-    bool empty = false;
-    status s = geo::make_draw_setup(m, cfg, ds, empty);
-    if (s != status::ok || empty) return s;
-    const geo::bin_lists bl = geo::bin_layout(bf->bins, m.triangle_count, bf->bands);
     const int y0 = cfg.raster.clip.y0 > 0 ? cfg.raster.clip.y0 : 0;
     const int band = y0 / bf->band_lines;
-    if (bf->last_band < 0 || band <= bf->last_band) {
+    const bool same_mesh = bf->mesh_indices == m.indices && bf->mesh_vertices == m.vertex_count &&
+                           bf->mesh_triangles == m.triangle_count;
+    const bool new_frame = bf->last_band < 0 || band <= bf->last_band || !same_mesh;
+    geo::draw_setup ds{};
+    bool empty = false;
+    status s = geo::make_draw_setup(m, cfg, ds, empty, new_frame);
+    if (s != status::ok || empty) return s;
+    const geo::bin_lists bl = geo::bin_layout(bf->bins, m.triangle_count, bf->bands);
+    if (new_frame) {
         prepare_vertices(m, ds.vs, vertex, bf->vertices);
         geo::bin_triangles(m, bf->vertices, ds.rc.cull, ds.vs.sub_bits, bf->band_lines, bf->bands, bl);
+        bf->mesh_indices = m.indices;
+        bf->mesh_vertices = m.vertex_count;
+        bf->mesh_triangles = m.triangle_count;
     }
     bf->last_band = band;
     return geo::walk_band(m, bf->vertices, ds.vs.sub_bits, bf->band_lines, bf->bands, bl, ds.rc.clip.y0,

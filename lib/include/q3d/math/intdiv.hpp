@@ -181,6 +181,9 @@ public:
         : a_(a), b_(32 - clz32(a)), v_(detail::reciprocal_u31(a, b_)) {}
 
     [[nodiscard]] constexpr std::uint32_t value() const { return a_; }
+    // v = floor((2^(31+b) - 1) / a) in [2^31, 2^32) and b, the bit length of a: 2^(31+b) / a - 2 < v.
+    [[nodiscard]] constexpr std::uint32_t multiplier() const { return v_; }
+    [[nodiscard]] constexpr int bits() const { return b_; }
 
     // floor(n / a) and its remainder in [0, a), for every int32 n.
     // Both are inlined: they run 6 times per plane of every triangle, and the call costs a fifth.

@@ -39,9 +39,15 @@ struct raster_config {
     rect clip;                       // pixels spans may cover (target bounds and scissor); empty: nothing drawn
     cull_mode cull = cull_mode::back;
     // false: triangles whose bounding box allows it are set up in 32 bits (rasterize.hpp:
-    // setup_fits32), the rest in 64; true: every triangle in 64 bits. Both give identical spans; the
-    // switch exists so tests and benchmarks can run each path.
+    // setup_fits32), the rest in 64; true: every triangle in 64 bits. Both give identical spans with
+    // exact_varyings; the switch exists so tests and benchmarks can run each path.
     bool wide_setup = false;
+    // The varyings' planes of triangles set up in 32 bits (depth is always exact, plane.hpp):
+    // false: one reciprocal product per coefficient, within (9 + 5d) / 8 LSB of 2^-16 at a pixel d
+    // steps from the reference pixel (plane32.hpp make_plane_fast; ~110 instead of ~360 Cortex-M0
+    // instructions a plane); true: the correctly rounded planes, 0.5 (1 + d) LSB. The difference is
+    // below 2^-9 of a colour LSB on a 240-pixel screen; the dial exists for bit-exact comparisons.
+    bool exact_varyings = false;
 };
 
 [[nodiscard]] constexpr bool valid_sub_bits(int sub_bits) {

@@ -74,4 +74,56 @@ struct plane_frame32 {
     return p;
 }
 
+// make_plane_fast: a varying's plane from one reciprocal product per coefficient, without the exact
+// rounding (raster_config::exact_varyings = false). With v, b the divisor's multiplier and bit length
+// (v > 2^(31+b) / A - 2, A < 2^b) and the true per-pixel step T = num * 2^(16+N) / A (16 fraction bits):
+//     G = round(|num| * v / 2^(15+b-N)) with num's sign        (round half up on the magnitude)
+//     step = G,  base = A_a * 2^16 + round((G_x*ox + G_y*oy) / 2^N)      (modulo 2^32)
+// |num| * v / 2^(15+b-N) falls short of |T| by less than |T| * 2^-30, and G is used only when
+// |G| < 2^(31-N) (else false: the caller sets the plane up exactly with make_plane32), so
+// |G - T| < 1/2 + 2^(1-N) + 2^-29 <= 0.626 (N >= 4) and the base is within 1/2 + 0.626 (|ox|, |oy|
+// <= 2^(N-1)): at a pixel d = |x - rx| + |y - ry| steps from the reference pixel the value is within
+// 1.126 + 0.626 d LSB of 2^-16 of the exact plane, about (9 + 5d) / 8 (exact: 0.5 (1 + d)). Every
+// product fits: |G_x*ox| + |G_y*oy| < 2^31 - 2^N. The guard fails only for steps of 2^(15-N)
+// units a pixel or more (2048 at N = 4: 16 colour levels of an 8.7 intensity, 1/8 of a q2_14
+// normal). tests/raster/test_planes.cpp: the bound on random, steep and whole-range triangles.
+// Cost on the Cortex-M0: two 32x32->64 products (16-bit halves), shifts and compares, no division.
+[[nodiscard, gnu::always_inline]] inline bool fast_step(const divisor_u31& area, std::int32_t num, int sub_bits,
+                                                        std::int32_t& g) {
+    const std::uint32_t mag = num < 0 ? 0u - static_cast<std::uint32_t>(num) : static_cast<std::uint32_t>(num);
+    const u64_words p = mul_32x32(mag, area.multiplier());
+    const int sh = 14 + area.bits() - sub_bits;  // s - 1, s = 15 + b - N: one more bit for the rounding
+    std::uint32_t q;
+    if (sh >= 32) {
+        q = p.hi >> (sh - 32);
+    } else {
+        if ((p.hi >> sh) != 0) return false;
+        q = (p.hi << (32 - sh)) | (p.lo >> sh);
+    }
+    if (q >= (std::uint32_t(2) << (31 - sub_bits)) - 1u) return false;  // |G| < 2^(31-N) after rounding
+    const std::uint32_t m = (q + 1u) >> 1;
+    g = num < 0 ? -static_cast<std::int32_t>(m) : static_cast<std::int32_t>(m);
+    return true;
+}
+
+[[nodiscard]] inline bool make_plane_fast(const plane_frame32& f, std::int32_t va, std::int32_t vb, std::int32_t vc,
+                                          plane& p) {
+    const std::int32_t d1 = vb - va, d2 = vc - va;
+    std::int32_t num_x = d1 * f.e2y - d2 * f.e1y, num_y = d2 * f.e1x - d1 * f.e2x;
+    if (f.negative) {
+        num_x = -num_x;
+        num_y = -num_y;
+    }
+    std::int32_t gx = 0, gy = 0;
+    if (!fast_step(f.area, num_x, f.sub_bits, gx) || !fast_step(f.area, num_y, f.sub_bits, gy)) return false;
+    const std::int32_t x = gx * f.ox + gy * f.oy;  // |x| < 2^31 - 2^N
+    const std::int32_t frac = (x + (std::int32_t(1) << (f.sub_bits - 1))) >> f.sub_bits;  // arithmetic shift
+    p.step_x = static_cast<std::uint32_t>(gx);
+    p.step_y = static_cast<std::uint32_t>(gy);
+    p.base = (static_cast<std::uint32_t>(va) << 16) + static_cast<std::uint32_t>(frac);
+    p.rx = f.rx;
+    p.ry = f.ry;
+    return true;
+}
+
 } // namespace q3d::detail

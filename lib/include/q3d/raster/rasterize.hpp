@@ -118,20 +118,31 @@ struct triangle_planes {
     return p;
 }
 
-// Narrow: setup_fits32 holds, so plane32.hpp's reciprocal set-up is exact (used where it is the cheaper).
+// A varying's plane on the 32-bit path: make_plane_fast unless exact (raster_config::exact_varyings)
+// or its guard fails, then the exact make_plane32.
+[[nodiscard]] inline plane varying_plane32(const plane_frame32& f, std::int32_t va, std::int32_t vb, std::int32_t vc,
+                                           bool exact) {
+    plane p;
+    if (!exact && make_plane_fast(f, va, vb, vc, p)) return p;
+    return make_plane32(f, va, vb, vc, 0);
+}
+
+// Narrow: setup_fits32 holds, so plane32.hpp's reciprocal set-up is exact (used where it is the cheaper,
+// and always for the fast varying planes: every CPU computes those alike).
 // Not constexpr: `t` is not zeroed first (every plane the shader reads is written below).
 template <int NV, bool Depth, bool Narrow>
 [[nodiscard]] inline triangle_planes<NV, Depth> make_triangle_planes(const screen_vertex<NV>& a, const screen_vertex<NV>& b,
                                                                  const screen_vertex<NV>& c, std::int32_t area2,
                                                                  int sub_bits, std::int32_t ex, std::int32_t ey,
-                                                                 std::uint32_t used = ~0u) {
+                                                                 std::uint32_t used = ~0u, bool exact = true) {
     triangle_planes<NV, Depth> t;
     if constexpr (!Depth) t.z = plane{};  // unused, but never copied indeterminate
     if constexpr (NV == 0) t.v[0] = plane{};
-    if constexpr (Narrow && reciprocal_planes) {
+    if (Narrow && (reciprocal_planes || !exact)) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
-        for (int i = 0; i < NV; ++i) t.v[i] = ((used >> i) & 1u) != 0 ? make_plane32(f, a.v[i], b.v[i], c.v[i], 0) : unused_plane();
+        for (int i = 0; i < NV; ++i)
+            t.v[i] = ((used >> i) & 1u) != 0 ? varying_plane32(f, a.v[i], b.v[i], c.v[i], exact) : unused_plane();
     } else {
         (void)area2;
         const plane_frame f = make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, sub_bits);
@@ -194,7 +205,8 @@ template <int NV, bool Narrow, class SpanFn>
     }
     constexpr bool depth = span_uses_depth_v<SpanFn>;
     const triangle_planes<NV, depth> planes =
-        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey, used);
+        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey, used,
+                                                cfg.exact_varyings);
 
     // v1 left of the long edge v0->v2 puts the long edge on the right.
     const bool long_on_right = cross(*v0, *v1, *v2) < 0;

@@ -6,9 +6,11 @@
 // normalisation and no pow (tests/shade checks the symbols; see docs/shading.md).
 // flat_shader fills spans with the colour set per triangle by flat_triangle (flat.hpp); with depth,
 // the passing pixels (stored in place on a target with direct rows, else as fill_span runs).
-// Per pixel: 3 adds, 3 shifts, a pack, optionally the depth test. 32-bit only. Intensities cannot wrap:
-// a varying at a covered pixel lies between the vertex values (raster/plane.hpp) up to 0.25 units,
-// and the conversion clamps to 0..255 anyway.
+// Per pixel: 3 adds, 3 shifts, a pack, optionally the depth test. 32-bit only. No clamp: a varying at a
+// covered pixel lies between the vertex values (0..32640, 8.7) up to 0.31 units (raster/plane.hpp and
+// plane32.hpp's bounds over the whole coordinate range), so with the half LSB (64 units) added every
+// channel is in [63.69, 32704.31] units: 0..255 after the shift (tests/raster/test_planes.cpp: VertexRangeHoldsAtEveryPixel).
+// A span not from the rasterizer with values outside that range gives wrong colours, never UB.
 #pragma once
 #include <cstdint>
 
@@ -44,10 +46,8 @@ public:
     }
 
 private:
-    // 8.23 (modular, as a signed value) to 0..255.
-    static constexpr unsigned channel(std::uint32_t v) {
-        return static_cast<unsigned>(clamp_i32(static_cast<std::int32_t>(v) >> 23, 0, 255));
-    }
+    // 8.23 to 0..255 (in range by the bound above: no clamp).
+    static constexpr unsigned channel(std::uint32_t v) { return v >> 23; }
     Target* target_;
     Depth* depth_;
 };
