@@ -70,3 +70,35 @@ TEST(GeometryTransform, MeshScaleAndOrder) {
     EXPECT_EQ(p.z.raw(), -3 * 65536);
     EXPECT_EQ(transform_vertex(xf.mvp, me, 0), p);
 }
+
+// The per-draw fast path: transform_vertex(m, mesh, i, true) where rows_are_small(m) is the same
+// vertex as transform_vertex(m, mesh, i); rows_are_small is false past the limits (an entry of 32.0,
+// a translation beyond 2^14 units).
+TEST(GeometryTransform, SmallRowsPathIsTheSameVertex) {
+    const std::uint32_t seed = geo_test::seed("GeometryTransform.SmallRows");
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<std::int32_t> entry(-(1 << 21), (1 << 21) - 1), trans(-(1 << 30), 1 << 30);
+    std::uniform_int_distribution<int> p16(-32768, 32767);
+    std::int16_t pos[3 * 64];
+    for (auto& c : pos) c = static_cast<std::int16_t>(p16(rng));
+    mesh me{};
+    me.positions = pos;
+    me.vertex_count = 64;
+    for (int i = 0; i < 20000; ++i) {
+        mat4 m{};
+        for (auto& row : m.m) {
+            for (int c = 0; c < 3; ++c) row[c] = q16_16::from_raw(i % 7 == 0 ? (c == 0 ? -(1 << 21) : (1 << 21) - 1) : entry(rng));
+            row[3] = q16_16::from_raw(i % 5 == 0 ? (1 << 30) : trans(rng));
+        }
+        ASSERT_TRUE(rows_are_small(m));
+        const std::uint32_t v = static_cast<std::uint32_t>(i % 64);
+        ASSERT_EQ(transform_vertex(m, me, v, true), transform_vertex(m, me, v)) << "seed " << seed << " i " << i;
+    }
+    mat4 big{};
+    big.m[2][1] = q16_16::from_raw(1 << 21);
+    EXPECT_FALSE(rows_are_small(big));
+    EXPECT_TRUE(rows_are_small(big, 2));
+    mat4 far{};
+    far.m[3][3] = q16_16::from_raw((1 << 30) + 1);
+    EXPECT_FALSE(rows_are_small(far));
+}

@@ -80,4 +80,30 @@ struct draw_transform {
     return transform_point(m, me.positions + 3 * static_cast<std::size_t>(i));
 }
 
+// Whether the first `rows` rows of m all satisfy geo::row_is_small (entries below 32.0, translation
+// within 2^14 units: every rotation and moderate scale of a fitted mesh). Once per draw: the vertex
+// hooks keep it, so the per-vertex rows skip the range checks.
+[[nodiscard]] constexpr bool rows_are_small(const mat4& m, int rows = 4) {
+    bool small = true;
+    for (int r = 0; r < rows; ++r) {
+        const std::int32_t a[3] = {m.m[r][0].raw(), m.m[r][1].raw(), m.m[r][2].raw()};
+        small = small && geo::row_is_small(a, m.m[r][3].raw());
+    }
+    return small;
+}
+
+// transform_vertex, for an m with rows_are_small(m) when `small` (else transform_vertex itself): the
+// same values, each row by the inline dot_32x16_q14_small (six MULS; exact there, wide.hpp).
+// Row r of m by dot_32x16_q14_small, inline (a call per row costs a third of the row on the M0).
+[[nodiscard, gnu::always_inline]] constexpr inline q16_16 small_row(const mat4& m, const std::int16_t* p, int r) {
+    const std::int32_t a[3] = {m.m[r][0].raw(), m.m[r][1].raw(), m.m[r][2].raw()};
+    return q16_16::from_raw(geo::dot_32x16_q14_small(a, p, m.m[r][3].raw()));
+}
+
+[[nodiscard]] constexpr vec4_16 transform_vertex(const mat4& m, const mesh& me, std::uint32_t i, bool small) {
+    const std::int16_t* p = me.positions + 3 * static_cast<std::size_t>(i);
+    if (!small) return transform_point(m, p);
+    return {small_row(m, p, 0), small_row(m, p, 1), small_row(m, p, 2), small_row(m, p, 3)};
+}
+
 } // namespace q3d

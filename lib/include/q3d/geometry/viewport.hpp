@@ -23,6 +23,7 @@
 // last safety net, so no coordinate outside the rasterizer's range can ever reach it.
 #pragma once
 #include <cstdint>
+#include <utility>
 
 #include "q3d/geometry/clip.hpp"
 #include "q3d/geometry/vertex.hpp"
@@ -214,14 +215,24 @@ struct projection32 {
 }
 
 // A screen vertex from its projected position and varyings.
+namespace detail {
+template <int NV, int... I>
+[[nodiscard]] constexpr screen_vertex<NV> screen_vertex_of(const screen_position& p, const std::int32_t* v,
+                                                          std::integer_sequence<int, I...>) {
+    if constexpr (sizeof...(I) == 0) {
+        (void)v;
+        return {p.x, p.y, p.z, {0}};  // every element named: no zero fill of the whole object
+    } else {
+        return {p.x, p.y, p.z, {v[I]...}};
+    }
+}
+} // namespace detail
+
+// Built whole, element by element: `screen_vertex<NV> out{}` then stores was a memset call per vertex
+// on the Cortex-M0.
 template <int NV>
 [[nodiscard]] constexpr screen_vertex<NV> make_screen_vertex(const screen_position& p, const std::int32_t* v) {
-    screen_vertex<NV> out{};
-    out.x = p.x;
-    out.y = p.y;
-    out.z = p.z;
-    for (int k = 0; k < NV; ++k) out.v[k] = v[k];
-    return out;
+    return detail::screen_vertex_of<NV>(p, v, std::make_integer_sequence<int, NV>{});
 }
 
 // Perspective divide and viewport mapping of one clipped vertex (project_position plus the varyings).

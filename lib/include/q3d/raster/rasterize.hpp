@@ -136,8 +136,8 @@ template <int NV, bool Depth, bool Narrow>
                                                                  int sub_bits, std::int32_t ex, std::int32_t ey,
                                                                  std::uint32_t used = ~0u, bool exact = true) {
     triangle_planes<NV, Depth> t;
-    if constexpr (!Depth) t.z = plane{};  // unused, but never copied indeterminate
-    if constexpr (NV == 0) t.v[0] = plane{};
+    if constexpr (!Depth) t.z = unused_plane();  // unused, but never copied indeterminate
+    if constexpr (NV == 0) t.v[0] = unused_plane();
     if (Narrow && (reciprocal_planes || !exact)) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));

@@ -50,6 +50,7 @@ struct adaptive_vertex {
     const shade_transform* st;
     const lighting<MaxLights>* lt;
     const specular_table* spec;
+    bool small = false;  // rows_are_small(st->xf.mvp), once per draw (false: the checked rows)
 
     [[nodiscard]] clip_vertex<6> operator()(std::uint32_t i) const {
         clip_vertex<6> cv{};
@@ -58,7 +59,7 @@ struct adaptive_vertex {
         return cv;
     }
     // The two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
-    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return smooth_vertex<Features>{m, st}.position(i); }
+    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return smooth_vertex<Features>{m, st, small}.position(i); }
     void varyings(std::uint32_t i, std::int32_t* v) const {
         smooth_vertex<Features>{m, st}.varyings(i, v);
         if constexpr (!needs_position(Features)) {

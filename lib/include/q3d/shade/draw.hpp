@@ -38,8 +38,9 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     flat_shader<Target, Depth> shader(target, depth);
-    flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader};
-    return draw_indexed<0>(m, c, position_vertex{&m, &st}, tri, shader, cache);
+    flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader,
+                                                                rows_are_small(st.xf.model_view, 3)};
+    return draw_indexed<0>(m, c, position_vertex{&m, &st, rows_are_small(st.xf.mvp)}, tri, shader, cache);
 }
 
 template <unsigned Features, class Target, class Depth, int MaxLights, class Spec,
@@ -50,7 +51,7 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     gouraud_shader<Target, Depth> shader(target, depth);
-    return draw_indexed<gouraud_varyings>(m, c, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec},
+    return draw_indexed<gouraud_varyings>(m, c, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
                                           accept_all{}, shader, cache);
 }
 
@@ -62,7 +63,7 @@ template <unsigned Features, class Target, class Depth, int MaxLights,
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
-    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
+    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, accept_all{}, shader,
                                                    cache);
 }
 
@@ -74,7 +75,7 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
-    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st}, accept_all{}, shader,
+    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, accept_all{}, shader,
                                                    cache);
 }
 
@@ -90,7 +91,7 @@ template <unsigned Features, class Target, class Depth, int MaxLights,
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
-    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec},
+    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
                                                      shader.triangle_hook(), shader, cache);
 }
 

@@ -120,7 +120,7 @@ inline void face_cross(const vec3_16& a, const vec3_16& b, const vec3_16& c, std
     const std::uint64_t s = geo::sum_squares_split(c);                     // in [2^58, 3 * 2^60]
     const scaled_u16 inv = rsqrt32(static_cast<std::uint32_t>(s >> 30));  // ~2^15 / sqrt(s)
     const std::uint32_t len = geo::isqrt62_newton(s, inv);                 // in [2^29, 2^31)
-    const auto unit = [&](std::int32_t v) {
+    const auto unit = [&](std::int32_t v) __attribute__((always_inline)) {  // a call per component otherwise
         const std::uint32_t a = v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
         const std::int32_t q = static_cast<std::int32_t>(geo::unit_fraction14_newton(a, len, inv));  // <= 2^14
         return q2_14::from_raw(static_cast<std::int16_t>(v < 0 ? -q : q));
@@ -138,30 +138,31 @@ struct face_corners {
 // 32.0, translations within 2^14 units; one check per face) the nine rows are dot_32x16_q14_small,
 // inline (no call and no range logic per row); else transform_point_xyz. Built whole (an array of
 // vec3_16 would be zero-filled first: a memset call on the M0).
+// small: rows_are_small(mv, 3) (transform.hpp), computed by the caller once per draw.
+[[nodiscard]] inline face_corners face_positions(const mesh& m, const mat4& mv, bool small, std::uint32_t i0,
+                                                 std::uint32_t i1, std::uint32_t i2) {
+    const std::int16_t* pa = m.positions + 3 * static_cast<std::size_t>(i0);
+    const std::int16_t* pb = m.positions + 3 * static_cast<std::size_t>(i1);
+    const std::int16_t* pc = m.positions + 3 * static_cast<std::size_t>(i2);
+    if (!small) return {transform_point_xyz(mv, pa), transform_point_xyz(mv, pb), transform_point_xyz(mv, pc)};
+    // Nine inline rows (small_row, transform.hpp): no call per corner or per row.
+    return {{small_row(mv, pa, 0), small_row(mv, pa, 1), small_row(mv, pa, 2)},
+            {small_row(mv, pb, 0), small_row(mv, pb, 1), small_row(mv, pb, 2)},
+            {small_row(mv, pc, 0), small_row(mv, pc, 1), small_row(mv, pc, 2)}};
+}
 [[nodiscard]] inline face_corners face_positions(const mesh& m, const mat4& mv, std::uint32_t i0, std::uint32_t i1,
                                                  std::uint32_t i2) {
-    const std::int32_t r0[3] = {mv.m[0][0].raw(), mv.m[0][1].raw(), mv.m[0][2].raw()};
-    const std::int32_t r1[3] = {mv.m[1][0].raw(), mv.m[1][1].raw(), mv.m[1][2].raw()};
-    const std::int32_t r2[3] = {mv.m[2][0].raw(), mv.m[2][1].raw(), mv.m[2][2].raw()};
-    const std::int32_t t0 = mv.m[0][3].raw(), t1 = mv.m[1][3].raw(), t2 = mv.m[2][3].raw();
-    const bool small = geo::row_is_small(r0, t0) && geo::row_is_small(r1, t1) && geo::row_is_small(r2, t2);
-    const auto corner = [&](std::uint32_t i) -> vec3_16 {
-        const std::int16_t* p = m.positions + 3 * static_cast<std::size_t>(i);
-        if (!small) return transform_point_xyz(mv, p);
-        return {q16_16::from_raw(geo::dot_32x16_q14_small(r0, p, t0)),
-                q16_16::from_raw(geo::dot_32x16_q14_small(r1, p, t1)),
-                q16_16::from_raw(geo::dot_32x16_q14_small(r2, p, t2))};
-    };
-    return {corner(i0), corner(i1), corner(i2)};
+    return face_positions(m, mv, rows_are_small(mv, 3), i0, i1, i2);
 }
 
 // The flat intensity of triangle (i0, i1, i2): face normal, centroid, light_at. Per drawn triangle.
 template <unsigned Features, int MaxLights, class Spec>
 [[nodiscard]] inline rgb_intensity face_intensity(const mesh& m, const shade_transform& st,
                                                   const lighting<MaxLights>& lt, const Spec& spec,
-                                                  std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+                                                  std::uint32_t i0, std::uint32_t i1, std::uint32_t i2,
+                                                  bool small_rows) {
     // View-space x, y, z only (w is not used): 9 rows instead of 12.
-    const face_corners f = face_positions(m, st.xf.model_view, i0, i1, i2);
+    const face_corners f = face_positions(m, st.xf.model_view, small_rows, i0, i1, i2);
     const vec3_16 &a = f.a, &b = f.b, &c = f.c;
     std::int32_t n[3];
     face_cross(a, b, c, n);
@@ -191,11 +192,12 @@ struct flat_triangle {
     const lighting<MaxLights>* lt;
     const Spec* spec;
     flat_shader<Target, Depth>* shader;
+    bool small_rows;  // rows_are_small(st->xf.model_view, 3), once per draw
 
     using pixel_type = typename Target::pixel_type;
     static pixel_type color_of(const void* self, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
         const auto& t = *static_cast<const flat_triangle*>(self);
-        return pack<pixel_type>(face_intensity<Features>(*t.m, *t.st, *t.lt, *t.spec, i0, i1, i2));
+        return pack<pixel_type>(face_intensity<Features>(*t.m, *t.st, *t.lt, *t.spec, i0, i1, i2, t.small_rows));
     }
 
     template <int NV>
@@ -209,8 +211,9 @@ struct flat_triangle {
 struct position_vertex {
     const mesh* m;
     const shade_transform* st;
+    bool small = false;  // rows_are_small(st->xf.mvp), once per draw (false: the checked rows)
     [[nodiscard]] constexpr clip_vertex<0> operator()(std::uint32_t i) const {
-        return {transform_vertex(st->xf.mvp, *m, i), {0}};  // built whole: no memset
+        return {transform_vertex(st->xf.mvp, *m, i, small), {0}};  // built whole: no memset
     }
 };
 

@@ -114,10 +114,11 @@ struct smooth_vertex {
     static constexpr int nv = smooth_varyings<Features>;
     const mesh* m;
     const shade_transform* st;
+    bool small = false;  // rows_are_small(st->xf.mvp), once per draw (false: the checked rows)
 
     [[nodiscard]] constexpr clip_vertex<nv> operator()(std::uint32_t i) const {
         // Built whole (no value-initialised temporary: at -Os a memset call per vertex on the M0).
-        const vec4_16 pos = transform_vertex(st->xf.mvp, *m, i);
+        const vec4_16 pos = transform_vertex(st->xf.mvp, *m, i, small);
         const vec3_n n = view_normal(*m, *st, i);
         if constexpr (nv == 6) {
             const view_point p = view_position(*m, *st, i);
@@ -127,7 +128,7 @@ struct smooth_vertex {
         }
     }
     // The same in two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
-    [[nodiscard]] constexpr vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i); }
+    [[nodiscard]] constexpr vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i, small); }
     constexpr void varyings(std::uint32_t i, std::int32_t* v) const {
         const vec3_n n = view_normal(*m, *st, i);
         v[0] = n.x.raw();
@@ -147,6 +148,7 @@ struct gouraud_vertex {
     const shade_transform* st;
     const lighting<MaxLights>* lt;
     const Spec* spec;
+    bool small = false;  // rows_are_small(st->xf.mvp), once per draw (false: the checked rows)
 
     [[nodiscard]] clip_vertex<gouraud_varyings> operator()(std::uint32_t i) const {
         const rgb_intensity I = lit(i);
@@ -156,7 +158,7 @@ struct gouraud_vertex {
                  static_cast<std::int32_t>((I.b + 256u) >> 9)}};
     }
     // The same in two parts, for frame_vertex memory's deferred varyings (geometry/frame_vertex.hpp).
-    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i); }
+    [[nodiscard]] vec4_16 position(std::uint32_t i) const { return transform_vertex(st->xf.mvp, *m, i, small); }
     void varyings(std::uint32_t i, std::int32_t* v) const {
         const rgb_intensity I = lit(i);
         v[0] = static_cast<std::int32_t>((I.r + 256u) >> 9);  // 8.16 -> 8.7, rounded
