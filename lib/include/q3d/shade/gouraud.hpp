@@ -87,16 +87,33 @@ public:
         if constexpr (!has_depth<Depth>) {
             target_->fill_span(s.x0, s.y, s.x1 - s.x0, color_);
         } else if constexpr (has_direct_rows_v<Target>) {
-            depth_cursor<Depth> z(depth_, s);
-            pixel_type* row = target_->direct_row(s.y);
-            for (int x = s.x0; x < s.x1; ++x)
-                if (z.pass(x)) row[x] = color_;
+            fill_direct(s);
         } else {
             fill_passing(s);
         }
     }
 
 private:
+    // The depth-tested fill on a target with direct rows: pointers, not indices, the colour and depth
+    // step in locals, and a function of its own, so the loop has the Cortex-M0's eight low registers
+    // to itself (inlined into the rasterizer's row loop it kept x, z and dz on the stack).
+    template <int NV>
+    [[gnu::noinline]] void fill_direct(const span<NV>& s) const {
+        std::uint16_t* zp = depth_->row(s.y) + s.x0;
+        pixel_type* p = target_->direct_row(s.y) + s.x0;
+        pixel_type* const end = p + (s.x1 - s.x0);
+        const pixel_type c = color_;
+        std::uint32_t z = static_cast<std::uint32_t>(s.z);
+        const std::uint32_t dz = static_cast<std::uint32_t>(s.dz);
+        for (; p != end; ++p, ++zp, z += dz) {
+            const std::uint16_t zz = static_cast<std::uint16_t>(z >> 16);
+            if (zz < *zp) {
+                *zp = zz;
+                *p = c;
+            }
+        }
+    }
+
     // The passing pixels as fill_span runs (targets without direct rows).
     template <int NV>
     void fill_passing(const span<NV>& s) const {
