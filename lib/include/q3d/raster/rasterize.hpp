@@ -140,7 +140,14 @@ template <int NV, bool Depth, bool Narrow>
     if constexpr (NV == 0) t.v[0] = unused_plane();
     if (Narrow && (reciprocal_planes || !exact)) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
-        if constexpr (Depth) t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
+        if constexpr (Depth) {
+            if constexpr (reciprocal_planes) {
+                t.z = make_plane32(f, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
+            } else {  // 64-bit CPUs: three divisions are fewer instructions (the same plane)
+                const plane_frame f64 = make_plane_frame(a.x, a.y, b.x, b.y, c.x, c.y, sub_bits);
+                t.z = make_plane(f64, a.z, b.z, c.z, depth_bias(ex, ey, sub_bits));
+            }
+        }
         for (int i = 0; i < NV; ++i)
             t.v[i] = ((used >> i) & 1u) != 0 ? varying_plane32(f, a.v[i], b.v[i], c.v[i], exact) : unused_plane();
     } else {
