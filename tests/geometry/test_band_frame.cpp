@@ -186,6 +186,21 @@ TEST(GeometryBandFrame, AnotherMeshOnALaterBandIsValidated) {
     EXPECT_EQ(draw_indexed<1>(bad.m, cfg, vb, accept_all{}, sink, &bf), status::bad_argument);
     cfg.raster.clip = rect{0, 2 * lines, W, 3 * lines};
     EXPECT_EQ(draw_indexed<1>(s.m, cfg, vs, accept_all{}, sink, &bf), status::ok);
+    // The same mesh with an index changed in place after the frame's first band: every walked
+    // triangle's indices are still checked, so the band fails instead of reaching past `fv`.
+    soup t(13, 30);
+    const auto vt = [&](std::uint32_t i) { return t.verts[i]; };
+    std::vector<frame_vertex<1>> tv(t.verts.size());
+    band_frame<1> tf{tv.data(), bins.data(), lines, bands};
+    cfg.raster.clip = rect{0, 0, W, lines};
+    ASSERT_EQ(draw_indexed<1>(t.m, cfg, vt, accept_all{}, sink, &tf), status::ok);
+    for (auto& i : t.idx) i = static_cast<std::uint16_t>(t.verts.size() + 7);
+    bool failed = false;
+    for (int y0 = lines; y0 < H; y0 += lines) {
+        cfg.raster.clip = rect{0, y0, W, y0 + lines < H ? y0 + lines : H};
+        failed = failed || draw_indexed<1>(t.m, cfg, vt, accept_all{}, sink, &tf) == status::bad_argument;
+    }
+    EXPECT_TRUE(failed);
 }
 
 TEST(GeometryBandFrame, BadListsAreRejectedAndNoListsFallBack) {

@@ -364,7 +364,9 @@ TEST(RasterPlanes, VertexRangeHoldsAtEveryPixel) {
             vtx v[3]{};
             for (int j = 0; j < 3; ++j) {
                 v[j].x = static_cast<std::int32_t>(p(rng));
-                v[j].y = static_cast<std::int32_t>(j == 2 && i % 3 == 0 ? v[1].y + thin(rng) : p(rng));
+                // thin: the third vertex just below the second (towards the origin: never past lim)
+                v[j].y = static_cast<std::int32_t>(j == 2 && i % 3 == 0 ? (v[1].y > 0 ? v[1].y - thin(rng) : v[1].y + thin(rng))
+                                                                      : p(rng));
                 for (int c = 0; c < NV; ++c) {
                     const int k = pick(rng);
                     v[j].v[c] = k == 0 ? 0 : (k == 1 ? 32640 : mid(rng));

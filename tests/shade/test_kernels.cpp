@@ -189,7 +189,8 @@ TEST(ShadeKernels, DepthIsATemplateChoice) {
     EXPECT_EQ(t3.px[99], (rgb888{0, 0, 0}));
 }
 
-// Gouraud: 8.7 varyings rounded to nearest per pixel, clamped, never wrapped.
+// Gouraud: 8.7 varyings rounded to nearest per pixel, up to full scale and a little above it (the
+// plane error the rasterizer can add), never wrapped in that range (gouraud.hpp: no clamp needed).
 TEST(ShadeKernels, GouraudRounding) {
     row_target t(256);
     gouraud_shader<row_target> g(t);

@@ -13,7 +13,10 @@
 // bit-identical to the full frame for every band_lines (tests/geometry/test_band_frame.cpp).
 // A new frame starts when a draw's band (its clip rectangle's first row / band_lines) is not after the
 // band drawn last, so render_bands' order (0, 1, 2, ...) needs no reset. Change nothing between the
-// bands of one frame (mesh, matrices, viewport, sub_bits, cull mode).
+// bands of one frame (mesh, matrices, viewport, sub_bits, cull mode, and the lighting, material and
+// specular table: deferred varyings (frame_vertex.hpp) are computed by whichever band first draws a
+// triangle through the vertex). Another mesh (indices, positions, normals or counts) starts a new
+// frame.
 //
 // Lists: `bins` holds band_bin_entries(triangle_count, bands) uint16: a next-triangle link per
 // triangle, then head, tail, cursor and last-row per list (bands + 1 lists). Limits: triangle_count
@@ -40,7 +43,11 @@ struct band_frame {
     // of the same mesh skips validate_indices (a pass over every index, ~90 k Cortex-M0 instructions
     // for the bunny: per band it was a third of the 8-line bands' overhead); another mesh starts a
     // new frame (vertex pass, binning, validation).
+    // The triangles a later band walks still have their indices checked (three compares each), so
+    // indices changed in place between bands cannot reach outside `vertices`.
     const std::uint16_t* mesh_indices = nullptr;
+    const std::int16_t* mesh_positions = nullptr;
+    const std::int16_t* mesh_normals = nullptr;
     std::uint32_t mesh_vertices = 0, mesh_triangles = 0;
 };
 
@@ -161,6 +168,8 @@ template <int NV, class DrawFn>
         bl.cursor[pick] = bl.next[t];
         if (bl.cursor[pick] == bin_end) bl.cursor[pick] = bl.cursor[--k];
         const std::uint16_t* idx = m.indices + 3 * static_cast<std::size_t>(t);
+        if (idx[0] >= m.vertex_count || idx[1] >= m.vertex_count || idx[2] >= m.vertex_count)
+            return status::bad_argument;  // changed since the frame's validation (band_frame.hpp)
         const frame_vertex<NV>&a = fv[idx[0]], &b = fv[idx[1]], &c = fv[idx[2]];
         if (((a.code | b.code | c.code) & code_planes) == 0) {
             std::int32_t first = 0, last = 0;

@@ -244,18 +244,24 @@ template <int NV, class VertexFn, class TriangleFn, class SpanFn>
     if (bf->band_lines <= 0 || bf->bands <= 0 || m.triangle_count > 65535u) return status::bad_argument;
     const int y0 = cfg.raster.clip.y0 > 0 ? cfg.raster.clip.y0 : 0;
     const int band = y0 / bf->band_lines;
-    const bool same_mesh = bf->mesh_indices == m.indices && bf->mesh_vertices == m.vertex_count &&
+    const bool same_mesh = bf->mesh_indices == m.indices && bf->mesh_positions == m.positions &&
+                           bf->mesh_normals == m.normals && bf->mesh_vertices == m.vertex_count &&
                            bf->mesh_triangles == m.triangle_count;
     const bool new_frame = bf->last_band < 0 || band <= bf->last_band || !same_mesh;
     geo::draw_setup ds{};
     bool empty = false;
     status s = geo::make_draw_setup(m, cfg, ds, empty, new_frame);
-    if (s != status::ok || empty) return s;
+    if (s != status::ok || empty) {
+        if (new_frame) bf->last_band = -1;  // nothing prepared: the next band starts the frame
+        return s;
+    }
     const geo::bin_lists bl = geo::bin_layout(bf->bins, m.triangle_count, bf->bands);
     if (new_frame) {
         prepare_vertices(m, ds.vs, vertex, bf->vertices);
         geo::bin_triangles(m, bf->vertices, ds.rc.cull, ds.vs.sub_bits, bf->band_lines, bf->bands, bl);
         bf->mesh_indices = m.indices;
+        bf->mesh_positions = m.positions;
+        bf->mesh_normals = m.normals;
         bf->mesh_vertices = m.vertex_count;
         bf->mesh_triangles = m.triangle_count;
     }

@@ -43,8 +43,8 @@ struct raster_config {
     // exact_varyings; the switch exists so tests and benchmarks can run each path.
     bool wide_setup = false;
     // The varyings' planes of triangles set up in 32 bits (depth is always exact, plane.hpp):
-    // false: one reciprocal product per coefficient, within (9 + 5d) / 8 LSB of 2^-16 at a pixel d
-    // steps from the reference pixel (plane32.hpp make_plane_fast; ~110 instead of ~360 Cortex-M0
+    // false: one reciprocal product per coefficient, within 1.126 + 0.626 d LSB of 2^-16 at a pixel d
+    // steps from the reference pixel (plane32.hpp make_plane_fast; ~168 instead of ~359 Cortex-M0
     // instructions a plane); true: the correctly rounded planes, 0.5 (1 + d) LSB. The difference is
     // below 2^-9 of a colour LSB on a 240-pixel screen; the dial exists for bit-exact comparisons.
     bool exact_varyings = false;

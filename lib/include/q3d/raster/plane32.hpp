@@ -15,7 +15,8 @@
 // products for the numerators, 4 floor/fraction reciprocal steps (one 32x32->64 product each), no
 // division; per triangle: the area and one divisor_u31. Where a 64-bit division is one instruction
 // (x86-64, AArch64: reciprocal_planes is false) plane.hpp's divisions are cheaper and the rasterizer
-// uses those; the results are the same either way.
+// uses those for the exact planes (depth; varyings with raster_config::exact_varyings); the results
+// are the same either way. The default varying planes are make_plane_fast's (below) on every CPU.
 #pragma once
 #include <cstdint>
 
@@ -83,11 +84,13 @@ struct plane_frame32 {
 // |G| < 2^(31-N) (else false: the caller sets the plane up exactly with make_plane32), so
 // |G - T| < 1/2 + 2^(1-N) + 2^-29 <= 0.626 (N >= 4) and the base is within 1/2 + 0.626 (|ox|, |oy|
 // <= 2^(N-1)): at a pixel d = |x - rx| + |y - ry| steps from the reference pixel the value is within
-// 1.126 + 0.626 d LSB of 2^-16 of the exact plane, about (9 + 5d) / 8 (exact: 0.5 (1 + d)). Every
-// product fits: |G_x*ox| + |G_y*oy| < 2^31 - 2^N. The guard fails only for steps of 2^(15-N)
-// units a pixel or more (2048 at N = 4: 16 colour levels of an 8.7 intensity, 1/8 of a q2_14
-// normal). tests/raster/test_planes.cpp: the bound on random, steep and whole-range triangles.
-// Cost on the Cortex-M0: two 32x32->64 products (16-bit halves), shifts and compares, no division.
+// 1.126 + 0.626 d LSB of 2^-16 of the exact plane (exact: 0.5 (1 + d)). Every product fits:
+// |G_x*ox| + |G_y*oy| <= 2^31 - 2^N. The guard fails only for steps of 2^(15-N) units a pixel or
+// more (2048 at N = 4: 16 colour levels of an 8.7 intensity, 1/8 of a q2_14 normal).
+// tests/raster/test_planes.cpp: the bound on random and steep triangles through the rasterizer and
+// on 50,000 planes directly (FastPlanesWithinTheirBound; measured worst over 8 seeds: step 0.53, base 0.99 LSB).
+// Cost on the Cortex-M0: one 32x32->64 product (16-bit halves) per coefficient, two per plane,
+// shifts and compares, no division.
 [[nodiscard, gnu::always_inline]] inline bool fast_step(const divisor_u31& area, std::int32_t num, int sub_bits,
                                                         std::int32_t& g) {
     const std::uint32_t mag = num < 0 ? 0u - static_cast<std::uint32_t>(num) : static_cast<std::uint32_t>(num);
@@ -116,7 +119,7 @@ struct plane_frame32 {
     }
     std::int32_t gx = 0, gy = 0;
     if (!fast_step(f.area, num_x, f.sub_bits, gx) || !fast_step(f.area, num_y, f.sub_bits, gy)) return false;
-    const std::int32_t x = gx * f.ox + gy * f.oy;  // |x| < 2^31 - 2^N
+    const std::int32_t x = gx * f.ox + gy * f.oy;  // |x| <= 2^31 - 2^N
     const std::int32_t frac = (x + (std::int32_t(1) << (f.sub_bits - 1))) >> f.sub_bits;  // arithmetic shift
     p.step_x = static_cast<std::uint32_t>(gx);
     p.step_y = static_cast<std::uint32_t>(gy);

@@ -138,7 +138,7 @@ template <int NV, bool Depth, bool Narrow>
     triangle_planes<NV, Depth> t;
     if constexpr (!Depth) t.z = unused_plane();  // unused, but never copied indeterminate
     if constexpr (NV == 0) t.v[0] = unused_plane();
-    if (Narrow && (reciprocal_planes || !exact)) {
+    if (Narrow && (reciprocal_planes || (!exact && NV > 0 && used != 0))) {
         const plane_frame32 f = make_plane_frame32(a.x, a.y, b.x, b.y, c.x, c.y, area2, sub_bits);
         if constexpr (Depth) {
             if constexpr (reciprocal_planes) {

@@ -192,7 +192,7 @@ struct flat_triangle {
     const lighting<MaxLights>* lt;
     const Spec* spec;
     flat_shader<Target, Depth>* shader;
-    bool small_rows;  // rows_are_small(st->xf.model_view, 3), once per draw
+    bool small_rows = false;  // rows_are_small(st->xf.model_view, 3), once per draw (false: checked rows)
 
     using pixel_type = typename Target::pixel_type;
     static pixel_type color_of(const void* self, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {

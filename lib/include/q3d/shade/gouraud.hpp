@@ -7,14 +7,17 @@
 // flat_shader fills spans with the colour set per triangle by flat_triangle (flat.hpp); with depth,
 // the passing pixels (stored in place on a target with direct rows, else as fill_span runs).
 // Per pixel: 3 adds, 3 shifts, a pack, optionally the depth test. 32-bit only. No clamp: a varying at a
-// covered pixel lies between the vertex values (0..32640, 8.7) up to 0.31 units (raster/plane.hpp and
+// covered pixel lies between the vertex values (0..32640, 8.7) up to 0.32 units (raster/plane.hpp and
 // plane32.hpp's bounds over the whole coordinate range), so with the half LSB (64 units) added every
-// channel is in [63.69, 32704.31] units: 0..255 after the shift (tests/raster/test_planes.cpp: VertexRangeHoldsAtEveryPixel).
-// A span not from the rasterizer with values outside that range gives wrong colours, never UB.
+// channel is in [63.68, 32704.32] units: 0..255 after the shift (tests/raster/test_planes.cpp:
+// VertexRangeHoldsAtEveryPixel; the fast planes' bound gives 0.313 units at the very edge of the
+// coordinate range, the exact 64-bit path 0.25). The precondition: v[0..2] at the vertices within
+// [0, 32640], as gouraud_vertex and the adaptive level (a) give them. Varyings outside it (the
+// rasterizer accepts +-32767) make channels past 255: wrong colours, masked by the library's pixel
+// formats (their from_rgb8 takes the low bits), never memory-unsafe there.
 #pragma once
 #include <cstdint>
 
-#include "q3d/math/clamp.hpp"
 #include "q3d/shade/writer.hpp"
 
 namespace q3d::shade {
@@ -105,7 +108,7 @@ private:
         const pixel_type c = color_;
         std::uint32_t z = static_cast<std::uint32_t>(s.z);
         const std::uint32_t dz = static_cast<std::uint32_t>(s.dz);
-        for (; p != end; ++p, ++zp, z += dz) {
+        for (; p < end; ++p, ++zp, z += dz) {
             const std::uint16_t zz = static_cast<std::uint16_t>(z >> 16);
             if (zz < *zp) {
                 *zp = zz;
