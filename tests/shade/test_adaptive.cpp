@@ -233,53 +233,8 @@ TEST(ShadeAdaptive, ExactPathIsPhongBitForBit) {
 // and the specular gate inside the triangle), point lights near and far, a local viewer, saturated
 // channels (bright lights and materials: the min(255, .) kink), several lights, coarse t^n tables.
 // Each trial draws a random scene and a random triangle; adaptive within budget + 1 LSB of phong.
-namespace {
-
-struct random_scene {
-    light_set<4> ls;
-    material mat;
-    lighting<4> lt;
-    std::vector<std::uint16_t> storage;
-    specular_table spec;
-};
-
-template <class Rng>
-void make_random_scene(Rng& rng, int n, bool local, random_scene& sc, bool points = true) {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::normal_distribution<double> g(0.0, 1.0);
-    auto colour = [&] {
-        const bool bright = u(rng) < 0.5;
-        auto c = [&] { return static_cast<std::uint8_t>(bright ? 160 + u(rng) * 95.9 : u(rng) * 255.9); };
-        return rgb8{c(), c(), c()};
-    };
-    const int lights = 1 + static_cast<int>(u(rng) * 3);
-    for (int i = 0; i < lights; ++i) {
-        light l;
-        l.color = colour();
-        if (!points || u(rng) < 0.5) {
-            l.vector = v16(g(rng), g(rng), g(rng) + 0.3);
-        } else {
-            l.kind = light_kind::point;
-            const double d = 0.4 + u(rng) * 5.0;
-            double dir[3] = {g(rng), g(rng), g(rng) + 0.5};
-            const double len = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) + 1e-9;
-            l.vector = v16(dir[0] / len * d, dir[1] / len * d, -3.0 + dir[2] / len * d);
-        }
-        (void)sc.ls.add(l);
-    }
-    sc.ls.viewer = local ? viewer_kind::local : viewer_kind::infinite;
-    sc.mat.ambient = {static_cast<std::uint8_t>(u(rng) * 120), static_cast<std::uint8_t>(u(rng) * 120),
-                      static_cast<std::uint8_t>(u(rng) * 120)};
-    sc.mat.diffuse = colour();
-    sc.mat.specular = colour();
-    sc.mat.shininess = n;
-    EXPECT_EQ(prepare(sc.ls, sc.mat, 12, sc.lt), status::ok);
-    const int bits = u(rng) < 0.3 ? 10 : recommended_specular_bits(n);
-    sc.storage.assign(specular_table::entries_for(bits), 0);
-    EXPECT_EQ(prepare_specular(sc.spec, sc.storage.data(), sc.storage.size(), bits, n), status::ok);
-}
-
-} // namespace
+using shade_test::make_random_scene;
+using shade_test::random_scene;
 
 TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
     std::mt19937 rng(shade_test::seed("BoundHoldsForAnyShininessLightAndSaturation"));

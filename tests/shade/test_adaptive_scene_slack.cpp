@@ -113,6 +113,10 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
         }
         const shade::eval_noise noise{3, 3, shade::table_error15(s.lt.shininess, s.spec.bits())};
         int hist[6] = {0, 0, 0, 0, 0, 0}, visible = 0, covered = 0, within_rounding = 0, not_whole = 0;
+        // Per budget (1, 4 LSB): visible triangles the bound admits to level (a), and those a perfect
+        // bound would (observed error <= budget + 1, the rounding), with their pixels.
+        const int budgets[2] = {1, 4};
+        int admitted[2] = {0, 0}, could[2] = {0, 0}, admitted_px[2] = {0, 0}, could_px[2] = {0, 0};
         for (std::size_t t = 0; t < tris.size(); ++t) {
             if (pixels[t] == 0) continue;  // culled or hidden
             covered += pixels[t];
@@ -126,6 +130,14 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
             }
             const std::int32_t* nv[3] = {n[0], n[1], n[2]};
             const std::uint64_t predicted = shade::whole_triangle_error(s.lt, true, noise, nv);
+            for (int b = 0; b < 2; ++b) {
+                const bool fits = predicted <= std::uint64_t(budgets[b]) * 256u, ok = observed[t] <= budgets[b] + 1;
+                EXPECT_FALSE(fits && !ok) << name << " triangle " << t;
+                admitted[b] += fits;
+                admitted_px[b] += fits ? pixels[t] : 0;
+                could[b] += ok;
+                could_px[b] += ok ? pixels[t] : 0;
+            }
             if (predicted > 0xFFFFFFFFu) {
                 ++not_whole;
                 continue;
@@ -141,5 +153,9 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
         std::printf("%-7s level (a) predicted / observed, %d visible triangles: <1: %d, 1-2: %d, 2-4: %d, "
                     "4-8: %d, 8-16: %d, >=16: %d (error within rounding: %d, bound not finite: %d; %d pixels)\n",
                     name, visible, hist[0], hist[1], hist[2], hist[3], hist[4], hist[5], within_rounding, not_whole, covered);
+        for (int b = 0; b < 2; ++b)
+            std::printf("%-7s budget %d LSB: the bound admits %d triangles (%d pixels) to level (a); a perfect bound "
+                        "would admit %d (%d pixels)\n",
+                        name, budgets[b], admitted[b], admitted_px[b], could[b], could_px[b]);
     }
 }

@@ -14,8 +14,9 @@
 //                            vertices are the mesh's own (a clipped polygon's new vertices carry
 //                            interpolated, not exact, lighting);
 //   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
-//                            level (a) bound (whole_triangle_error: ~6 dot products a light), and a
-//                            reset of the lazily computed segment length;
+//                            level (a) decision (adaptive_whole.hpp's quick tests, ~500 operations on
+//                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell),
+//                            and a reset of the lazily computed segment length;
 //   varyings_used()          then: the varyings the level reads (no planes are set up for the rest);
 //   operator()(span)         per span of n pixels: (a) when chosen; else n <= 2 or L_max < 2: (c);
 //                            else (b), L_max computed at the triangle's first span of 3+ pixels from
@@ -26,12 +27,14 @@
 // bits (256 = 1 LSB), the user's dial.
 #pragma once
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "q3d/geometry/vertex.hpp"
 #include "q3d/raster/span.hpp"
 #include "q3d/shade/adaptive.hpp"
 #include "q3d/shade/adaptive_triangle.hpp"
+#include "q3d/shade/adaptive_whole.hpp"
 #include "q3d/shade/combined.hpp"
 #include "q3d/shade/gouraud.hpp"
 #include "q3d/shade/vertex.hpp"
@@ -94,7 +97,7 @@ public:
         for (std::uint32_t i = 0; i <= 64; ++i)
             spec_curvature_lo_[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, lt.shininess, true, false));
         if constexpr ((Features & feature_specular) != 0) noise_.table15 = table_error15(lt.shininess, spec.bits());
-        whole_limit_ = detail::sat_mul(std::uint64_t(6) * budget_, std::uint64_t(1) << 28);
+        if constexpr (has_whole) whole_tests_.prepare(lt, (Features & feature_specular) != 0, noise_, budget_q8);
     }
 
     // The pipeline's triangle hook (geometry/pipeline.hpp), before clipping: the mesh's own vertices.
@@ -130,9 +133,7 @@ public:
         if constexpr (has_whole) {
             if (budget_ == 0 || !mesh_vertices(v)) return;
             if (!whole_known_) {
-                const std::int32_t* n[3] = {mesh_v_[0], mesh_v_[1], mesh_v_[2]};
-                whole_fits_ = !whole_cannot_fit(n) &&
-                              whole_triangle_error(*lt_, (Features & feature_specular) != 0, noise_, n) <= budget_;
+                whole_fits_ = whole_level_fits();
                 whole_known_ = true;
             }
             whole_ = whole_fits_;
@@ -278,38 +279,18 @@ private:
         if (w >= (1u << 16)) return true;
         return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget_);
     }
-    // A cheap lower bound of whole_triangle_error's curvature term (~40 operations a light, no
-    // division): W2 w^2 / 6 > budget with w^2 >= max_ij |n_i - n_j|^2 (|N| <= 1) and W2 at least the
-    // per-channel sum of 37/32 kd of the lights lit at some vertex plus the specular weight at the
-    // largest vertex N.H (spec_curvature_lo_). True: level (a) cannot fit, whole_triangle_error
-    // would say so too (speed only: a false here only means the full bound is computed).
-    bool whole_cannot_fit(const std::int32_t* const n[3]) const {
+    // Level (a) for the recorded mesh triangle: the quick tests first (adaptive_whole.hpp: a lower
+    // bound that rejects, an upper bound that accepts, ~500 operations), whole_triangle_error (~4k)
+    // only between them. The same decision as whole_triangle_error's alone.
+    bool whole_level_fits() const {
         constexpr bool spec = (Features & feature_specular) != 0;
-        std::uint64_t w2[3] = {0, 0, 0};
-        for (int i = 0; i < lt_->dir_count; ++i) {
-            const light_term& t = lt_->dir[i];
-            std::int32_t hi = INT32_MIN, h = INT32_MIN;
-            for (int j = 0; j < 3; ++j) {
-                const std::int32_t d = t.l.x.raw() * n[j][0] + t.l.y.raw() * n[j][1] + t.l.z.raw() * n[j][2];
-                hi = d > hi ? d : hi;
-                if constexpr (spec) {
-                    const std::int32_t e = t.h.x.raw() * n[j][0] + t.h.y.raw() * n[j][1] + t.h.z.raw() * n[j][2];
-                    h = e > h ? e : h;
-                }
-            }
-            if (hi <= 0) continue;
-            const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
-            for (int c = 0; c < 3; ++c)
-                w2[c] += detail::diffuse_curvature(t.kd[c]) + (spec && h > 0 ? detail::mul_shr15(t.ks[c], spec_curvature_lo_[bin]) : 0);
+        const std::int32_t* n[3] = {mesh_v_[0], mesh_v_[1], mesh_v_[2]};
+        whole_geometry<MaxLights> g;
+        if (measure_whole(*lt_, n, g)) {
+            if (whole_tests_.cannot_fit(*lt_, g, spec_curvature_lo_, spec)) return false;
+            if (whole_tests_.fits(*lt_, g)) return true;
         }
-        std::uint64_t d2 = 0;  // max |n_i - n_j|^2, 2.28
-        for (int i = 0; i < 3; ++i)
-            for (int j = i + 1; j < 3; ++j) {
-                const std::uint64_t d = detail::dist2(n[i], n[j]);
-                d2 = d > d2 ? d : d2;
-            }
-        // W2 * d2 / 2^28 / 6 > budget (8.8 LSB both).
-        return detail::sat_mul(most(w2), d2) > whole_limit_;
+        return whole_triangle_error(*lt_, spec, noise_, n) <= budget_;
     }
     template <int NV>
     std::uint32_t pick_length(const span<NV>& s) const {
@@ -340,7 +321,8 @@ private:
     std::uint32_t length_ = 1;
     int k_ = 0;
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
-    std::uint64_t whole_limit_ = 0;          // 6 * budget * 2^28: whole_cannot_fit's threshold
+    struct no_whole_tests {};
+    std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests
 };
 
 } // namespace q3d::shade

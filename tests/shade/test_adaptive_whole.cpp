@@ -1,0 +1,107 @@
+// Level (a)'s quick tests (shade/adaptive_whole.hpp) against the bound they stand in for,
+// whole_triangle_error: the upper test says "fits" only where whole_triangle_error's value is within
+// the budget, the lower test "cannot fit" only where it is not, on random triangles (every shininess
+// 2..1024 and 1, 1-3 directional lights from any side, saturating colours, 10-bit and recommended tables,
+// budgets 0.5-64 LSB); and the t^n tables' entries bound every t below them (nondecreasing).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "q3d/shade/adaptive_whole.hpp"
+#include "shade_test_util.hpp"
+
+using namespace q3d;
+using namespace q3d::shade;
+
+namespace {
+
+// Three unit q2_14 normals around a random direction, spread by up to ~0.3 rad.
+template <class Rng>
+void random_normals(Rng& rng, std::int32_t n[3][3]) {
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double spread = 0.3 * u(rng) * u(rng);
+    const double base[3] = {g(rng), g(rng), g(rng)};
+    for (int j = 0; j < 3; ++j) {
+        double d[3];
+        for (int c = 0; c < 3; ++c) d[c] = base[c] / std::sqrt(base[0] * base[0] + base[1] * base[1] + base[2] * base[2]) + g(rng) * spread;
+        const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; ++c) n[j][c] = static_cast<std::int32_t>(std::lround(d[c] / l * 16384));
+    }
+}
+
+} // namespace
+
+TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
+    std::mt19937 rng(shade_test::seed("QuickTestsAgreeWithTheFullBound"));
+    std::uint32_t spec_lo[65];
+    long triangles = 0, full_fits = 0, upper_fits = 0, lower_cannot = 0;
+    for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 256, 512, 1024}) {
+        for (int scene_i = 0; scene_i < 40; ++scene_i) {
+            shade_test::random_scene sc;
+            shade_test::make_random_scene(rng, n, false, sc, false);
+            const eval_noise e{3, 3, table_error15(n, sc.spec.bits())};
+            for (std::uint32_t i = 0; i <= 64; ++i)
+                spec_lo[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, n, true, false));
+            for (std::uint32_t budget : {128u, 256u, 1024u, 4096u, 16384u}) {
+                whole_tests<4> wt;
+                wt.prepare(sc.lt, true, e, budget);
+                for (int t = 0; t < 40; ++t) {
+                    std::int32_t nv[3][3];
+                    random_normals(rng, nv);
+                    const std::int32_t* np[3] = {nv[0], nv[1], nv[2]};
+                    whole_geometry<4> g;
+                    ASSERT_TRUE(measure_whole(sc.lt, np, g));
+                    const std::uint64_t full = whole_triangle_error(sc.lt, true, e, np);
+                    const bool fits = full <= budget, up = wt.fits(sc.lt, g), lo = wt.cannot_fit(sc.lt, g, spec_lo, true);
+                    ++triangles;
+                    full_fits += fits;
+                    upper_fits += up;
+                    lower_cannot += lo;
+                    ASSERT_FALSE(up && !fits) << "n " << n << " scene " << scene_i << " budget " << budget << " full " << full
+                                              << " normals " << nv[0][0] << "," << nv[0][1] << "," << nv[0][2] << " "
+                                              << nv[1][0] << "," << nv[1][1] << "," << nv[1][2] << " " << nv[2][0]
+                                              << "," << nv[2][1] << "," << nv[2][2];
+                    ASSERT_FALSE(lo && fits) << "n " << n << " scene " << scene_i << " budget " << budget;
+                }
+            }
+        }
+    }
+    std::printf("%ld triangles: the full bound fits %ld, the upper test accepts %ld (%.1f %%), the lower test "
+                "rejects %ld\n",
+                triangles, full_fits, upper_fits, 100.0 * double(upper_fits) / double(full_fits ? full_fits : 1),
+                lower_cannot);
+    EXPECT_GT(upper_fits, full_fits / 2);  // the upper test is not so loose that it never decides
+}
+
+// The tables (whole_tests::prepare) hold, at entry b, a value at least the full bound's at every t15
+// of the bin (512 (b - 1), 512 b]: every t15 in 0..32768 (and the clamped 32769..32774) for a set of
+// shininesses, each of the three terms.
+TEST(ShadeAdaptiveWhole, TableEntriesBoundTheirBins) {
+    for (std::uint32_t n : {2u, 3u, 4u, 5u, 7u, 8u, 16u, 31u, 32u, 33u, 64u, 100u, 128u, 255u, 256u, 512u, 1000u, 1024u}) {
+        for (std::uint32_t t15 = 0; t15 <= 32774; ++t15) {
+            const std::uint32_t b = t15 >= 32768 ? 64u : (t15 + 511) >> 9;
+            const std::uint64_t c = spec_curvature15(t15, int(n), true, true);
+            ASSERT_LE(c, shade::detail::spec_curvature_over_bin(b, n)) << "n " << n << " t15 " << t15;
+            ASSERT_LE(shade::detail::pow_up15(t15, n - 1), shade::detail::pow_up15(b * 512u, n - 1)) << "n " << n << " t15 " << t15;
+            ASSERT_LE(shade::detail::pow_up15(t15, n), shade::detail::pow_up15(b * 512u, n)) << "n " << n << " t15 " << t15;
+        }
+    }
+}
+
+// pow_up15 (and so pow_unit_int) is nondecreasing in t for every exponent the tables use: every
+// t15 in 0..32768 and every n in 0..1024.
+TEST(ShadeAdaptiveWhole, PowerUpIsNondecreasingInT) {
+    for (std::uint32_t n = 0; n <= 1024; ++n) {
+        std::uint64_t last = 0;
+        for (std::uint32_t t15 = 0; t15 <= 32768; ++t15) {
+            const std::uint64_t p = shade::detail::pow_up15(t15, n);
+            ASSERT_GE(p, last) << "n " << n << " t15 " << t15;
+            last = p;
+        }
+    }
+}
