@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "q3d/shade/adaptive_whole.hpp"
 #include "shade_test_util.hpp"
 
 using namespace q3d;
@@ -355,6 +356,54 @@ TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
     EXPECT_GT(whole, triangles / 10);
 }
 
+namespace {
+// Level (a)'s bound as the shader decides it: the least of whole_triangle_error and the quick tests'
+// (adaptive_whole.hpp: the curvature form from above, the split bound), 8.8 LSB.
+std::uint64_t level_a_bound(const random_scene& sc, const eval_noise& e, const std::int32_t* const nv[3]) {
+    whole_tests<4> wt;
+    wt.prepare(sc.lt, true, e, 0);
+    whole_geometry<4> g;
+    const std::uint64_t full = whole_triangle_error(sc.lt, true, e, nv);
+    if (!measure_whole(sc.lt, nv, g)) return full;
+    const std::uint64_t quick = wt.level_error(sc.lt, g);
+    return quick < full ? quick : full;
+}
+} // namespace
+
+// The split bound (adaptive_split.hpp) against what it bounds: random triangles drawn whole (level
+// (a), forced by an unlimited budget) against phong; wherever the split bound is the least bound
+// (it decides), the observed error, less its 1 LSB of rounding, stays within it.
+TEST(ShadeAdaptive, SplitBoundHolds) {
+    std::mt19937 rng(shade_test::seed("SplitBoundHolds"));
+    raster_config rc;
+    rc.clip = {0, 0, 64, 64};
+    rc.cull = cull_mode::none;
+    int tested = 0, worst = -99;
+    for (int n : {2, 3, 4, 8, 16, 32, 64, 128, 256, 512, 1024}) {
+        for (int scene_i = 0; scene_i < 30; ++scene_i) {
+            random_scene sc;
+            make_random_scene(rng, n, false, sc, false);
+            const eval_noise e{3, 3, table_error15(n, sc.spec.bits())};
+            for (int t = 0; t < 20; ++t) {
+                screen_vertex<6> v[3]{};
+                random_screen_triangle(rng, sc, v);
+                const std::int32_t* nv[3] = {v[0].v, v[1].v, v[2].v};
+                const std::uint64_t bound = level_a_bound(sc, e, nv);
+                if (bound == UINT64_MAX || bound >= whole_triangle_error(sc.lt, true, e, nv)) continue;
+                bool drawn_whole = false;
+                const int err = adaptive_vs_phong(sc, v, rc, 0xFFFFFFFFu, drawn_whole);
+                ASSERT_TRUE(drawn_whole);
+                const int excess = err - 1 - static_cast<int>((bound + 255) / 256);
+                worst = std::max(worst, excess);
+                ++tested;
+                EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " bound " << bound;
+            }
+        }
+    }
+    std::printf("split bound: %d triangles where it is the least bound, worst (error - 1 - bound) = %d LSB\n", tested, worst);
+    EXPECT_GT(tested, 200);
+}
+
 // The slack of the level (a) bound: per random triangle (as above, 1 LSB budget scenes), the
 // predicted error (whole_triangle_error) against the observed maximum error of the whole-triangle
 // interpolation (forced: an unlimited budget) vs phong; a histogram of predicted / observed.
@@ -372,7 +421,8 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlack) {
                 screen_vertex<6> v[3]{};
                 random_screen_triangle(rng, sc, v);
                 const std::int32_t* nv[3] = {v[0].v, v[1].v, v[2].v};
-                const std::uint64_t predicted = whole_triangle_error(sc.lt, true, eval_noise{3, 3, table_error15(n, sc.spec.bits())}, nv);
+                const eval_noise e{3, 3, table_error15(n, sc.spec.bits())};
+                const std::uint64_t predicted = level_a_bound(sc, e, nv);
                 if (predicted == UINT64_MAX) continue;
                 bool drawn_whole = false;
                 const int err = adaptive_vs_phong(sc, v, rc, 0xFFFFFFFFu, drawn_whole);

@@ -1,7 +1,8 @@
 // tests/shade/test_adaptive_scene_slack.cpp - the slack of adaptive's level (a) bound on the standard
 // scenes (issue 10 item 2): per visible triangle of sphere, torus, teapot and bunny (240x240, one
 // directional light, viewer at infinity, n = 32), the predicted error of interpolating the whole
-// triangle (whole_triangle_error) against the error observed when it is drawn that way.
+// triangle (the least of whole_triangle_error and the quick tests' level_error, as the shader decides)
+// against the error observed when it is drawn that way.
 //
 // Observed: the scene drawn by adaptive with an unlimited budget (every triangle whose bound is finite
 // takes level (a)) against phong, both lib, per pixel; each pixel's error goes to the triangle that
@@ -20,6 +21,7 @@
 
 #include "q3d/depth.hpp"
 #include "q3d/shade/adaptive.hpp"
+#include "q3d/shade/adaptive_whole.hpp"
 #include "q3d/shade/draw.hpp"
 #include "q3d/shade/writer.hpp"
 #include "render/scene_setup.hpp"
@@ -112,6 +114,8 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
             observed[std::size_t(ids[i])] = std::max(observed[std::size_t(ids[i])], e);
         }
         const shade::eval_noise noise{3, 3, shade::table_error15(s.lt.shininess, s.spec.bits())};
+        shade::whole_tests<shade::default_max_lights> quick_tests;
+        quick_tests.prepare(s.lt, true, noise, 0);
         int hist[6] = {0, 0, 0, 0, 0, 0}, visible = 0, covered = 0, within_rounding = 0, not_whole = 0;
         // Per budget (1, 4 LSB): visible triangles the bound admits to level (a), and those a perfect
         // bound would (observed error <= budget + 1, the rounding), with their pixels.
@@ -129,7 +133,14 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
                 n[c][2] = v.z.raw();
             }
             const std::int32_t* nv[3] = {n[0], n[1], n[2]};
-            const std::uint64_t predicted = shade::whole_triangle_error(s.lt, true, noise, nv);
+            // The bound as the shader decides with it: the least of whole_triangle_error and the quick
+            // tests' level_error (the curvature form from above, the split bound).
+            std::uint64_t predicted = shade::whole_triangle_error(s.lt, true, noise, nv);
+            shade::whole_geometry<shade::default_max_lights> g;
+            if (shade::measure_whole(s.lt, nv, g)) {
+                const std::uint64_t quick = quick_tests.level_error(s.lt, g);
+                predicted = quick < predicted ? quick : predicted;
+            }
             for (int b = 0; b < 2; ++b) {
                 const bool fits = predicted <= std::uint64_t(budgets[b]) * 256u, ok = observed[t] <= budgets[b] + 1;
                 EXPECT_FALSE(fits && !ok) << name << " triangle " << t;

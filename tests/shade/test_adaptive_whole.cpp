@@ -1,6 +1,6 @@
 // Level (a)'s quick tests (shade/adaptive_whole.hpp) against the bound they stand in for,
-// whole_triangle_error: the upper test says "fits" only where whole_triangle_error's value is within
-// the budget, the lower test "cannot fit" only where it is not, on random triangles (every shininess
+// whole_triangle_error: the curvature form's upper test is never below whole_triangle_error's value,
+// the lower test says "cannot fit" only where that value is above the budget, on random triangles (every shininess
 // 2..1024 and 1, 1-3 directional lights from any side, saturating colours, 10-bit and recommended tables,
 // budgets 0.5-64 LSB); and the t^n tables' entries bound every t below them (nondecreasing).
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ void random_normals(Rng& rng, std::int32_t n[3][3]) {
 TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
     std::mt19937 rng(shade_test::seed("QuickTestsAgreeWithTheFullBound"));
     std::uint32_t spec_lo[65];
-    long triangles = 0, full_fits = 0, upper_fits = 0, lower_cannot = 0;
+    long triangles = 0, full_fits = 0, upper_fits = 0, split_fits = 0, lower_cannot = 0;
     for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 256, 512, 1024}) {
         for (int scene_i = 0; scene_i < 40; ++scene_i) {
             shade_test::random_scene sc;
@@ -57,24 +57,31 @@ TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
                     whole_geometry<4> g;
                     ASSERT_TRUE(measure_whole(sc.lt, np, g));
                     const std::uint64_t full = whole_triangle_error(sc.lt, true, e, np);
-                    const bool fits = full <= budget, up = wt.fits(sc.lt, g), lo = wt.cannot_fit(sc.lt, g, spec_lo, true);
+                    const std::uint64_t upper = wt.upper_error(sc.lt, g), level = wt.level_error(sc.lt, g);
+                    const bool fits = full <= budget, lo = wt.cannot_fit(sc.lt, g, spec_lo, true);
                     ++triangles;
                     full_fits += fits;
-                    upper_fits += up;
+                    upper_fits += upper <= budget;
+                    split_fits += level <= budget && upper > budget;
                     lower_cannot += lo;
-                    ASSERT_FALSE(up && !fits) << "n " << n << " scene " << scene_i << " budget " << budget << " full " << full
-                                              << " normals " << nv[0][0] << "," << nv[0][1] << "," << nv[0][2] << " "
-                                              << nv[1][0] << "," << nv[1][1] << "," << nv[1][2] << " " << nv[2][0]
-                                              << "," << nv[2][1] << "," << nv[2][2];
+                    ASSERT_GE(upper, full) << "n " << n << " scene " << scene_i << " budget " << budget << " normals "
+                                           << nv[0][0] << "," << nv[0][1] << "," << nv[0][2] << " " << nv[1][0] << ","
+                                           << nv[1][1] << "," << nv[1][2] << " " << nv[2][0] << "," << nv[2][1] << ","
+                                           << nv[2][2];
                     ASSERT_FALSE(lo && fits) << "n " << n << " scene " << scene_i << " budget " << budget;
+                    // fits(): whatever the curvature form's upper bound accepts, and only what level_error does.
+                    const bool accepted = wt.fits(sc.lt, g);
+                    ASSERT_TRUE(upper > budget || accepted);
+                    ASSERT_TRUE(level <= budget || !accepted);
+                    ASSERT_LE(level, upper);
                 }
             }
         }
     }
-    std::printf("%ld triangles: the full bound fits %ld, the upper test accepts %ld (%.1f %%), the lower test "
-                "rejects %ld\n",
+    std::printf("%ld triangles: the full bound fits %ld, the upper test accepts %ld (%.1f %%), the split bound "
+                "%ld more, the lower test rejects %ld\n",
                 triangles, full_fits, upper_fits, 100.0 * double(upper_fits) / double(full_fits ? full_fits : 1),
-                lower_cannot);
+                split_fits, lower_cannot);
     EXPECT_GT(upper_fits, full_fits / 2);  // the upper test is not so loose that it never decides
 }
 
@@ -102,6 +109,18 @@ TEST(ShadeAdaptiveWhole, PowerUpIsNondecreasingInT) {
             const std::uint64_t p = shade::detail::pow_up15(t15, n);
             ASSERT_GE(p, last) << "n " << n << " t15 " << t15;
             last = p;
+        }
+    }
+}
+
+// pow_dn15 (adaptive_split.hpp) is a lower bound of t^n for every t15 in 0..32768 and n in 0..1024
+// (against double), as pow_up15 is an upper one.
+TEST(ShadeAdaptiveWhole, PowerDownIsALowerBound) {
+    for (std::uint32_t n = 0; n <= 1024; ++n) {
+        for (std::uint32_t t15 = 0; t15 <= 32768; ++t15) {
+            const double exact = std::pow(double(t15) / 32768.0, double(n)) * 32768.0;
+            ASSERT_LE(double(shade::detail::pow_dn15(t15, n)), exact) << "n " << n << " t15 " << t15;
+            ASSERT_GE(double(shade::detail::pow_up15(t15, n)), exact) << "n " << n << " t15 " << t15;
         }
     }
 }

@@ -279,16 +279,16 @@ private:
         if (w >= (1u << 16)) return true;
         return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget_);
     }
-    // Level (a) for the recorded mesh triangle: the quick tests first (adaptive_whole.hpp: a lower
-    // bound that rejects, an upper bound that accepts, ~500 operations), whole_triangle_error (~4k)
-    // only between them. The same decision as whole_triangle_error's alone.
+    // Level (a) for the recorded mesh triangle: the quick tests first (adaptive_whole.hpp: upper
+    // bounds that accept, the curvature one's and the split one's; a lower bound of the curvature
+    // bound that rejects), whole_triangle_error (~4k operations) only where none decides.
     bool whole_level_fits() const {
         constexpr bool spec = (Features & feature_specular) != 0;
         const std::int32_t* n[3] = {mesh_v_[0], mesh_v_[1], mesh_v_[2]};
         whole_geometry<MaxLights> g;
         if (measure_whole(*lt_, n, g)) {
+            if (whole_tests_.fits(*lt_, g)) return true;  // first: the split bound may accept what cannot_fit rejects
             if (whole_tests_.cannot_fit(*lt_, g, spec_curvature_lo_, spec)) return false;
-            if (whole_tests_.fits(*lt_, g)) return true;
         }
         return whole_triangle_error(*lt_, spec, noise_, n) <= budget_;
     }

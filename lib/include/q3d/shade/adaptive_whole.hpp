@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "q3d/shade/adaptive.hpp"
+#include "q3d/shade/adaptive_split.hpp"
 #include "q3d/shade/setup.hpp"
 
 namespace q3d::shade {
@@ -24,7 +25,8 @@ template <int MaxLights>
 struct whole_geometry {
     std::int32_t d2 = 0;     // max_ij |n_i - n_j|^2
     std::int32_t nmin2 = 0;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
-    std::int32_t lmin[MaxLights]{}, lmax[MaxLights]{}, hmax[MaxLights]{};  // over i: n_i . L, n_i . H
+    std::int32_t gmin = 0, gmax = 0;  // min_i, max_i |n_i|^2
+    std::int32_t lmin[MaxLights]{}, lmax[MaxLights]{}, hmin[MaxLights]{}, hmax[MaxLights]{};  // over i: n_i . L, n_i . H
 };
 
 namespace detail {
@@ -56,13 +58,17 @@ template <int MaxLights>
     auto greater = [](std::int32_t a, std::int32_t b) { return a > b ? a : b; };
     g.nmin2 = lesser(lesser(lesser(g00, g11), lesser(g22, g01)), lesser(g02, g12));
     g.d2 = greater(greater(g00 + g11 - 2 * g01, g00 + g22 - 2 * g02), g11 + g22 - 2 * g12);  // <= 4 * 16386^2 < 2^31
+    g.gmin = lesser(lesser(g00, g11), g22);
+    g.gmax = greater(greater(g00, g11), g22);
     for (int k = 0; k < lt.dir_count; ++k) {
         const light_term& t = lt.dir[k];
         const std::int32_t l[3] = {t.l.x.raw(), t.l.y.raw(), t.l.z.raw()}, h[3] = {t.h.x.raw(), t.h.y.raw(), t.h.z.raw()};
         const std::int32_t l0 = dot(n[0], l), l1 = dot(n[1], l), l2 = dot(n[2], l);
         g.lmin[k] = lesser(lesser(l0, l1), l2);
         g.lmax[k] = greater(greater(l0, l1), l2);
-        g.hmax[k] = greater(greater(dot(n[0], h), dot(n[1], h)), dot(n[2], h));
+        const std::int32_t h0 = dot(n[0], h), h1 = dot(n[1], h), h2 = dot(n[2], h);
+        g.hmin[k] = lesser(lesser(h0, h1), h2);
+        g.hmax[k] = greater(greater(h0, h1), h2);
     }
     return true;
 }
@@ -170,8 +176,8 @@ public:
         return detail::sat_mul(most, std::uint64_t(std::uint32_t(g.d2))) > lower_limit_;
     }
 
-    // Level (a) certainly fits: an upper bound of whole_triangle_error's value <= budget. Each term
-    // is at least its counterpart there:
+    // An upper bound of whole_triangle_error's value (UINT64_MAX where it does not apply: nmin2 < 3/4,
+    // a terminator, n = 1, saturation). Each term is at least its counterpart there:
     //  - nmin2 >= 3/4 (x = 1 - nmin2 <= 1/4, so 1/(1 - x) <= 1 + x + 2x^2): q_hi >= d2 * 2^32 / nmin2 >=
     //    whole_triangle_error's q; its w = approx_sqrt64(q) + 1 with approx_sqrt64(q) <= sqrt(q) (1 +
     //    2^-15.19) (rsqrt32's exhaustive bound), so w^2 <= q + q / 2^14 + 2^17 + 8 for q < 2^32;
@@ -181,7 +187,38 @@ public:
     //    upper bounds, stays below 255;
     //  - W2 and fixed from channel maxima per light (max_c sum_l >= ... <= sum_l max_c) and t^n terms
     //    at the table entry b = ceil(t15 / 512) >= t15 (the tables' functions are nondecreasing in t).
+    [[nodiscard]] std::uint64_t upper_error(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g) const {
+        terms r;
+        return clean(lt, g, r) ? r.curvature + r.fixed : UINT64_MAX;
+    }
+    // Level (a) certainly fits: the upper bound above, else (when that is within 4x the budget, where
+    // the split bound has been seen to recover a triangle) adaptive_split.hpp's bound plus the same
+    // fixed term, within the budget.
     [[nodiscard]] bool fits(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g) const {
+        terms r;
+        if (!clean(lt, g, r)) return false;
+        const std::uint64_t fixed_budget = budget_ > r.fixed ? budget_ - r.fixed : 0;
+        if (r.curvature <= fixed_budget) return true;
+        if (r.fixed >= budget_ || r.curvature > 4 * std::uint64_t(fixed_budget)) return false;
+        return split(lt, g, r) <= fixed_budget;
+    }
+    // The least of the two bounds (8.8 LSB; UINT64_MAX: neither applies), for the tests and the slack
+    // measurements: what fits() compares with the budget, without its 4x shortcut.
+    [[nodiscard]] std::uint64_t level_error(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g) const {
+        terms r;
+        if (!clean(lt, g, r)) return UINT64_MAX;
+        const std::uint64_t s = split(lt, g, r);
+        return (s < r.curvature ? s : r.curvature) + r.fixed;
+    }
+
+private:
+    struct terms {
+        std::uint64_t curvature = 0, fixed = 0;  // W2 w^2 / 6 and the fixed term (8.8), from above
+        bool lit[MaxLights]{};                    // lit at every point (else unlit everywhere)
+    };
+    // The shared part of the upper bounds: false where a terminator may cross, n = 1 has its kink,
+    // or a channel may saturate (the kink terms, which neither upper bound carries).
+    bool clean(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g, terms& r) const {
         if (!upper_ || g.nmin2 < 3 * (1 << 26)) return false;
         const std::uint64_t w2 = w2_upper(g);
         if (w2 >= (std::uint64_t(1) << 32)) return false;
@@ -192,8 +229,10 @@ public:
         std::uint32_t top[3];
         for (int c = 0; c < 3; ++c) top[c] = (lt.ambient[c] >> 8) + 1;
         for (int k = 0; k < lt.dir_count; ++k) {
+            r.lit[k] = false;
             if (g.lmax[k] <= -lit_margin) continue;      // unlit everywhere: whole_triangle_error adds nothing
             if (g.lmin[k] < lit_margin) return false;  // a terminator may cross: its kink term
+            r.lit[k] = true;
             const light_term& t = lt.dir[k];
             std::uint32_t b = 0;  // the table entry at or above t15 = 2 (range(H).hi + noise)
             if (spec_) {
@@ -207,10 +246,14 @@ public:
         }
         for (int c = 0; c < 3; ++c)
             if (top[c] + fixed - 16 >= 255u * 256u) return false;  // may saturate: the kink term
-        return detail::ceil_div_6_2_32(detail::sat_mul(w2, W2)) + fixed <= budget_;
+        r.curvature = detail::ceil_div_6_2_32(detail::sat_mul(w2, W2));
+        r.fixed = fixed;
+        return true;
     }
-
-private:
+    std::uint64_t split(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g, const terms& r) const {
+        const split_geometry sg{g.d2, g.gmin, g.gmax};
+        return whole_split_error(lt, spec_, sg, r.lit, g.lmax, g.hmin, g.hmax);
+    }
     // An upper bound of whole_triangle_error's w^2 (w = approx_sqrt64(q) + 1, q = floor(d2 2^32 /
     // nmin2)), 2^-32 rad^2; nmin2 >= 3/4 in 2.28.
     [[nodiscard]] static std::uint64_t w2_upper(const whole_geometry<MaxLights>& g) {

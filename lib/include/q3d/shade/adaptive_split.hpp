@@ -1,0 +1,109 @@
+// q3d/shade/adaptive_split.hpp - a second bound of level (a) (the whole triangle interpolated from its
+// exact vertex lighting, adaptive_shader.hpp), tighter where the curvature bound is loosest: near
+// a highlight, where t^n's curvature at the largest reachable t is far above its mean over the
+// triangle. For triangles lit over their whole normal cone (no terminator) that cannot saturate.
+//
+// Per light, with vertex normals n_i (|n_i| within 2^-12 of 1), N = sum l_i n_i, u = N / |N|:
+//   diffuse   D = sum l_i (n_i.L)/|n_i| - u.L     specular  S = sum l_i h(n_i.H/|n_i|) - h(u.H)
+// (h(t) = max(0, t)^n, convex and nondecreasing). The exact identity
+//   |N|^2 = sum l_i |n_i|^2 - sum_{i<j} l_i l_j |n_i - n_j|^2 >= min|n_i|^2 - max|n_i - n_j|^2 / 3
+// bounds 1/|N| by r; with k_R = r max|n_i| (>= 1) and k_G = max|n_i| / min|n_i| (<= 1 + 2^-10):
+//   -a (k_R - 1) <= D <= a (k_G - 1)                           a >= max_i n_i.L / |n_i|
+//   -h(b)(k_R^n - 1) <= S <= C + h(b)(k_G^n - 1)               b >= max_i n_i.H / |n_i|
+// where C is the interpolation error of h over the range of the n_i.H / |n_i| (Jensen for the
+// lower side, the chord of a convex function for the upper: C <= range^2 / 8 * n(n-1) b^(n-2)).
+// The two sides have opposite signs, so per channel
+//   |error| <= max(sum kd a (k_R - 1) + ks h(b)(k_R^n - 1),  sum ks (C + h(b)(k_G^n - 1)) + kd a (k_G - 1))
+// plus the evaluation noise and roundings (the caller's fixed term). The curvature bound adds the
+// curvature of both parts at their worst t instead; this one weighs the normalisation by the
+// triangle's own N.L and t^n. Measured slack: docs/shading.md, "A second bound of level (a)".
+// ~6 t^n and 2 divisions a triangle (a Cortex-M0: ~1,000 instructions with one light).
+#pragma once
+#include <cstdint>
+
+#include "q3d/shade/adaptive.hpp"
+#include "q3d/shade/setup.hpp"
+
+namespace q3d::shade {
+
+namespace detail {
+// A lower bound of t^n (1.15): pow_unit_int less 1/64 of itself and 4, never below 0 (checked against
+// double for every t15 in 0..32768 and n in 0..1024, tests/shade/test_adaptive_whole.cpp).
+[[nodiscard]] constexpr std::uint64_t pow_dn15(std::uint64_t t15, std::uint32_t n) {
+    const std::uint64_t p = pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), n);
+    const std::uint64_t off = p / 64 + 4;
+    return p > off ? p - off : 0;
+}
+} // namespace detail
+
+// What the split bound reads of a mesh triangle: whole_geometry's Gram terms plus the extremes of
+// |n_i|^2 and the vertex minimum of n_i.H (2.28).
+struct split_geometry {
+    std::int32_t d2 = 0;                 // max |n_i - n_j|^2
+    std::int32_t gmin = 0, gmax = 0;     // min, max |n_i|^2
+};
+
+// The bound above, 8.8 LSB, without the noise (UINT64_MAX: it does not apply). lit[k]: light k is lit
+// at every point (the caller checked N.L's range), else unlit everywhere (no term). lmax, hmin, hmax:
+// vertex extremes of n_i.L and n_i.H (2.28). The caller has also ruled out saturation.
+template <int MaxLights>
+[[nodiscard]] inline std::uint64_t whole_split_error(const lighting<MaxLights>& lt, bool specular,
+                                                     const split_geometry& g, const bool* lit,
+                                                     const std::int32_t* lmax, const std::int32_t* hmin,
+                                                     const std::int32_t* hmax) {
+    constexpr std::int32_t unit = 1 << 28, slack = 1 << 17;  // |n_i|^2 within 2^-11 of 1
+    if (g.gmin < unit - slack || g.gmax > unit + slack || (specular && (lt.shininess < 2 || lt.shininess > 1024)))
+        return UINT64_MAX;
+    // |N|^2 >= gmin - d2 / 3 (0x55555556 / 2^32 > 1/3), at least 1/2.
+    const std::int32_t n2 = g.gmin - std::int32_t(detail::mul_u64(std::uint32_t(g.d2), 0x55555556u) >> 32) - 1;
+    if (n2 < (1 << 27)) return UINT64_MAX;
+    // 1 / k_R = sqrt(n2 / gmax) >= sqrt(n2) / (2^14 (1 + 2^-12)), and approx_sqrt64 is within 2^-15.19:
+    // q = 1 / k_R in 1.15 from below.
+    const std::uint32_t root2 = 2 * std::uint32_t(approx_sqrt64(std::uint64_t(n2)));
+    std::uint32_t q = root2 - (root2 >> 11) - 2;
+    q = q > 32768 ? 32768 : q;
+    const std::uint32_t n = std::uint32_t(lt.shininess);
+    // k_R - 1 and k_R^n - 1 as 1.15, rounded up: (1 - q) / q, (1 - q^n) / q^n.
+    const std::uint32_t fd = ((32768 - q) * 32768 + q - 1) / q;
+    std::uint32_t fs = 0;
+    if (specular) {
+        const std::uint32_t p = std::uint32_t(detail::pow_dn15(q, n));
+        if (p == 0) return UINT64_MAX;
+        fs = ((32768 - p) * 32768u + p - 1) / p;
+    }
+    std::uint64_t neg[3] = {0, 0, 0}, pos[3] = {0, 0, 0};
+    for (int k = 0; k < lt.dir_count; ++k) {
+        if (!lit[k]) continue;
+        const light_term& t = lt.dir[k];
+        // max_i n_i.X / |n_i| <= x (1 + 2^-11) in 1.15, rounded up.
+        const std::uint32_t a = std::uint32_t((lmax[k] >> 13) + (lmax[k] >> 24) + 2);
+        std::uint64_t hb = 0, cb = 0;  // h(b) from above; C (1.15)
+        if (specular && hmax[k] > 0) {
+            const std::int32_t hi = (hmax[k] >> 13) + (hmax[k] >> 24) + 2;
+            if (hi > 32768) return UINT64_MAX;  // N.H may pass 1: t^n's table ends there
+            const std::int32_t lo = hmin[k] >= 0 ? (hmin[k] >> 13) - (hmin[k] >> 25) - 1 : (hmin[k] >> 13) + (hmin[k] >> 24) - 1;
+            const std::uint64_t range = std::uint64_t(hi - lo);
+            hb = detail::pow_up15(std::uint64_t(hi), n);
+            const std::uint64_t curv = detail::mul_u64(std::uint64_t(n) * (n - 1), detail::pow_up15(std::uint64_t(hi), n - 2));
+            cb = (detail::sat_mul(detail::mul_u64(range, range), curv) + (std::uint64_t(1) << 33) - 1) >> 33;
+        }
+        for (int c = 0; c < 3; ++c) {
+            const std::uint64_t kd = t.kd[c], ks = t.ks[c];
+            neg[c] += (detail::sat_mul(kd * a, fd) + (1u << 30) - 1) >> 30;
+            pos[c] += (kd >> 10) + 1;  // kd a (k_G - 1): a <= 1.001, k_G - 1 <= 2^-10
+            if (hb == 0 && cb == 0) continue;
+            const std::uint64_t kh = ks * hb;  // 8.8 x 1.15
+            neg[c] += (detail::sat_mul(kh, fs) + (1u << 30) - 1) >> 30;
+            // ks h(b) (k_G^n - 1) <= ks h(b) 3n / 2^10 (k_G^n <= e^(n / 1024) < 1 + 3n / 2^10 for n <= 1024).
+            pos[c] += ((detail::sat_mul(kh, 3u * n) + (1u << 25) - 1) >> 25) + ((ks * cb + 32767) >> 15);
+        }
+    }
+    std::uint64_t most = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::uint64_t e = neg[c] > pos[c] ? neg[c] : pos[c];
+        most = e > most ? e : most;
+    }
+    return most;
+}
+
+} // namespace q3d::shade
