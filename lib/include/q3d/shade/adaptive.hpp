@@ -250,24 +250,14 @@ struct segment_terms {
 }
 
 // The turn rate of the interpolated normal over a triangle, 2^-16 rad/pixel (saturated at 2^16):
-// dn = the per-pixel normal step along x (q2_14 << 16, as in span::dv); n0..n2 the vertex normals
-// (q2_14 raw). |N| over the triangle is at least min_i(n_i . m) for m the unit mean of the n_i
-// (N is a convex combination of them), and 0 or less means the normal may pass through zero.
-[[nodiscard]] inline std::uint32_t normal_turn_rate(const std::int32_t dn[3], const std::int32_t n0[3],
-                                                       const std::int32_t n1[3], const std::int32_t n2[3]) {
-    const std::int64_t m[3] = {std::int64_t(n0[0]) + n1[0] + n2[0], std::int64_t(n0[1]) + n1[1] + n2[1],
-                               std::int64_t(n0[2]) + n1[2] + n2[2]};
-    const std::uint64_t mlen = length3(m[0], m[1], m[2]);  // q2_14 units
-    if (mlen == 0) return 1u << 16;
-    auto along = [&](const std::int32_t n[3]) { return detail::dot3(n, m); };
-    std::int64_t lo = along(n0);
-    lo = along(n1) < lo ? along(n1) : lo;
-    lo = along(n2) < lo ? along(n2) : lo;
-    if (lo <= 0) return 1u << 16;
-    const std::uint64_t nmin = detail::div_u64(std::uint64_t(lo), mlen);  // q2_14 units, <= 16384
-    if (nmin == 0) return 1u << 16;
-    const std::uint64_t d = length3(dn[0], dn[1], dn[2]);  // 2^-30 units
-    const std::uint64_t w = detail::div_u64(d, nmin);      // (d/2^30)/(nmin/2^14) in 2^-16 units
+// dn = the per-pixel normal step along x (q2_14 << 16, as in span::dv); nmin (q2_14 units) a lower
+// bound of |N| over the triangle, here min_i(n_i . m) for m the unit mean of the vertex normals n_i
+// (N is a convex combination of them), as make_cone finds it (normal_cone::nmin); 0 or less means
+// the normal may pass through zero.
+[[nodiscard]] inline std::uint32_t normal_turn_rate(const std::int32_t dn[3], std::int64_t nmin) {
+    if (nmin <= 0) return 1u << 16;
+    const std::uint64_t d = length3(dn[0], dn[1], dn[2]);             // 2^-30 units
+    const std::uint64_t w = detail::div_u64(d, std::uint64_t(nmin));  // (d/2^30)/(nmin/2^14) in 2^-16 units
     return w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w);
 }
 
@@ -284,6 +274,7 @@ struct segment_terms {
 struct normal_cone {
     std::int64_t m[3]{};
     std::uint64_t mlen = 0;
+    std::int64_t nmin = 0;              // min_i(n_i . m^), q14, truncated: normal_turn_rate's |N|min
     std::int64_t cos_r = 0, sin_r = 0;  // q14
     bool valid = false;                 // false: the normal may pass through zero (no bound)
 };
@@ -302,9 +293,10 @@ struct normal_cone {
     auto along = [&](const std::int32_t n[3]) {
         return detail::div_s64(detail::dot3(n, c.m), std::int64_t(c.mlen));
     };
-    std::int64_t lo = along(n0);
-    lo = along(n1) < lo ? along(n1) : lo;
-    lo = along(n2) < lo ? along(n2) : lo;
+    const std::int64_t a0 = along(n0), a1 = along(n1), a2 = along(n2);
+    std::int64_t lo = a1 < a0 ? a1 : a0;
+    lo = a2 < lo ? a2 : lo;
+    c.nmin = lo;
     lo -= 4;  // |n_i| may exceed 1 by 2 q14 units; the divisions and |m| round
     if (lo <= 0) return c;
     c.cos_r = lo > 16384 ? 16384 : lo;

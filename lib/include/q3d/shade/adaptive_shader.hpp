@@ -196,19 +196,17 @@ private:
         ((r.v[I] = s.v[from + I], r.dv[I] = s.dv[from + I]), ...);
         return r;
     }
-    // Whether every vertex of a rasterized triangle is one of the mesh triangle's (not clipped).
+    // Whether every vertex of a rasterized triangle is one of the mesh triangle's (not clipped). An
+    // unclipped triangle arrives in the mesh's order: that is tried first, without branches per value.
     template <int NV>
     bool mesh_vertices(const screen_vertex<NV>* const v[3]) const {
-        for (int j = 0; j < 3; ++j) {
-            bool found = false;
-            for (int m = 0; m < 3 && !found; ++m) {
-                bool same = true;
-                for (int c = 0; c < 6 && same; ++c) same = v[j]->v[c] == mesh_v_[m][c];
-                found = same;
-            }
-            if (!found) return false;
-        }
+        if (same6(v[0]->v, mesh_v_[0]) && same6(v[1]->v, mesh_v_[1]) && same6(v[2]->v, mesh_v_[2])) return true;
+        for (int j = 0; j < 3; ++j)
+            if (!same6(v[j]->v, mesh_v_[0]) && !same6(v[j]->v, mesh_v_[1]) && !same6(v[j]->v, mesh_v_[2])) return false;
         return true;
+    }
+    static bool same6(const std::int32_t* a, const std::int32_t* b) {
+        return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2]) | (a[3] ^ b[3]) | (a[4] ^ b[4]) | (a[5] ^ b[5])) == 0;
     }
     void set_length(std::uint32_t len) {
         length_ = len;
@@ -296,7 +294,7 @@ private:
     std::uint32_t pick_length(const span<NV>& s) const {
         const triangle_bound b = triangle_weights<Features>(*lt_, *spec_, tri_);
         const std::int32_t dn[3] = {s.dv[0], s.dv[1], s.dv[2]};
-        std::uint64_t w = normal_turn_rate(dn, tri_.n[0], tri_.n[1], tri_.n[2]);
+        std::uint64_t w = normal_turn_rate(dn, b.nmin);
         if constexpr (needs_position(Features)) {
             if (b.points) {
                 const std::int32_t dp[3] = {s.dv[3], s.dv[4], s.dv[5]};

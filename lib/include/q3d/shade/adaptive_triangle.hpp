@@ -30,6 +30,7 @@ struct triangle_bound {
     std::uint64_t dist_min = 0;   // position-varying units, to the nearest point light or local eye
     bool points = false;          // whether dist_min applies
     std::uint64_t gain_q8 = 256;  // how much faster than L and V the half vectors turn (q8)
+    std::int64_t nmin = 0;        // a lower bound of |N| over the triangle (normal_cone::nmin), q14
     error_weights w{};            // the error weights (adaptive.hpp)
 };
 
@@ -146,6 +147,7 @@ template <unsigned Features, int MaxLights>
     b.points = dist_min != UINT64_MAX;
     b.dist_min = b.points ? dist_min : 0;
     b.gain_q8 = gain;
+    b.nmin = cone.mlen == 0 ? 0 : cone.nmin;
     b.w = finish_weights(w, lt.ambient);
     return b;
 }
