@@ -9,6 +9,10 @@
 #  5. writes build/m0-bench/m0-bench.csv, m0-bench.md (tables.awk) and m0-sizes.md (sizes.sh), and
 #     prints the table.
 # Everything is deterministic: the same lib/ gives the same file.
+# M0_BENCH_DEFINES="NAME=VALUE;..." (optional) compiles every program, host and Cortex-M, with those
+# definitions: how the dials that are compile-time defaults are swept (docs/shading.md), e.g.
+#   M0_BENCH_DEFINES="Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR=64" ./build.sh m0-bench
+# Run it once more without them to restore the standard results.
 set -euo pipefail
 root=$1
 out="$root/build/m0-bench"
@@ -33,7 +37,7 @@ configure() {  # dir [cmake args...]
     local dir=$1; shift
     cmake -S "$root" -B "$dir" -G Ninja -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_HOST_SIM=OFF -DQ3D_BUILD_PORTS=OFF \
           -DQ3D_INSTALL=OFF -DQ3D_WARNINGS_AS_ERRORS=ON -DQ3D_BUILD_M0_BENCH=ON -DQ3D_M0_BENCH_MESHES="$out/meshes" \
-          "$@" >/dev/null
+          "-DQ3D_M0_BENCH_DEFINES=${M0_BENCH_DEFINES:-}" "$@" >/dev/null
 }
 targets=()
 for m in "${run_modes[@]}"; do targets+=("m0bench_$m"); done

@@ -62,6 +62,7 @@ struct scene {
 // The hooks the pipeline and the rasterizer call before a triangle's spans, with its vertices.
 template <class Shader>
 void begin(Shader& ad, const clip_vertex<6>* v) {
+    ad.set_segment_min_interior(0);  // these spans carry no screen positions: the bound on every one
     EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, v));
     screen_vertex<6> sv[3]{};
     for (int j = 0; j < 3; ++j)
@@ -481,4 +482,44 @@ TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
     }
     const std::int32_t u[3] = {16384, -16384, 16384}, v[3] = {-16384, 16384, -16384};
     EXPECT_EQ(dist2(u, v), 3ull << 30);
+}
+
+// The size shortcut (adaptive_shader::too_small_for_segments): a triangle with few pixels inside its
+// spans' ends goes exact without the segment bound, bit for bit phong's pixels; a large one still
+// gets segments. Level (a) is kept out by not recording the mesh triangle (the pipeline hook).
+TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
+    std::mt19937 rng(shade_test::seed("SmallTrianglesSkipTheSegmentBound"));
+    random_scene sc;
+    make_random_scene(rng, 32, false, sc, false);
+    raster_config rc;
+    rc.clip = {0, 0, 64, 64};
+    rc.cull = cull_mode::none;
+    auto triangle = [&](int size, screen_vertex<6> v[3]) {
+        const int xy[3][2] = {{4, 4}, {4 + size, 6}, {6, 4 + size}};
+        for (int j = 0; j < 3; ++j) {
+            v[j].x = xy[j][0] * 16;
+            v[j].y = xy[j][1] * 16;
+            v[j].z = 100;
+            v[j].v[0] = 300 * j;
+            v[j].v[1] = -200 * j;
+            v[j].v[2] = 16380 - 3 * j;
+        }
+    };
+    for (int size : {5, 40}) {
+        screen_vertex<6> v[3]{};
+        triangle(size, v);
+        frame64 fa, fp;
+        adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, 1024, 8);
+        ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
+        phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+        ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
+        EXPECT_FALSE(ad.whole_triangle());
+        if (size == 5) {
+            EXPECT_EQ(ad.segment_length(), 1u);
+            EXPECT_TRUE(std::equal(fa.px.begin(), fa.px.end(), fp.px.begin(),
+                                   [](rgb888 a, rgb888 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }));
+        } else {
+            EXPECT_GT(ad.segment_length(), 1u);  // the bound ran and allows segments
+        }
+    }
 }

@@ -77,6 +77,16 @@ struct adaptive_vertex {
     }
 };
 
+// adaptive_shader::too_small_for_segments' default threshold, pixels, measured on the standard scenes
+// (docs/shading.md, "Level (b) only where it pays"): the best on a Cortex-M0 lies at 48-64, on x86-64
+// at 16-32 (64-bit products cost the M0 libgcc calls, so its bound costs more); one value for every
+// CPU, since it changes pixels and results are the same on all of them. Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR
+// overrides it at compile time (how the measurement sweeps it; set_segment_min_interior at run time).
+#ifndef Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR
+#define Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR 32
+#endif
+inline constexpr int default_segment_min_interior = Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR;
+
 template <class Target, class Depth, unsigned Features, int MaxLights = default_max_lights>
 class adaptive_shader {
     static constexpr int nv_smooth = smooth_varyings<Features>;
@@ -131,14 +141,25 @@ public:
         pending_ = true;
         whole_ = false;
         if constexpr (has_whole) {
-            if (budget_ == 0 || !mesh_vertices(v)) return;
-            if (!whole_known_) {
-                whole_fits_ = whole_level_fits();
-                whole_known_ = true;
+            if (budget_ != 0 && mesh_vertices(v)) {
+                if (!whole_known_) {
+                    whole_fits_ = whole_level_fits();
+                    whole_known_ = true;
+                }
+                whole_ = whole_fits_;
             }
-            whole_ = whole_fits_;
+        }
+        if (!whole_ && too_small_for_segments(a, b, c)) {
+            set_length(1);  // level (c) without the segment bound
+            pending_ = false;
         }
     }
+    // The subpixel bits of the rasterizer's vertices (raster_config::sub_bits; draw_adaptive sets it),
+    // for the size test below.
+    void set_sub_bits(int sub_bits) { sub_bits_ = sub_bits; }
+    // The size below which a triangle that is not drawn whole goes exact without the segment bound
+    // (pixels inside its spans' ends, estimated; 0: every triangle computes the bound).
+    void set_segment_min_interior(int pixels) { segment_min_interior_ = pixels; }
 
     template <int NV>
     void operator()(const span<NV>& s) {
@@ -207,6 +228,24 @@ private:
     }
     static bool same6(const std::int32_t* a, const std::int32_t* b) {
         return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2]) | (a[3] ^ b[3]) | (a[4] ^ b[4]) | (a[5] ^ b[5])) == 0;
+    }
+    // Whether a triangle has too few pixels inside its spans for segments to pay: each pixel a segment
+    // interpolates saves an exact evaluation (~230 instructions on a Cortex-M0), while the segment
+    // bound (triangle_weights, the turn rate, the length search) costs ~3,500 once. Estimated from
+    // the triangle's area less two end pixels per row: below segment_min_interior pixels the triangle
+    // goes exact (level (c)) without computing the bound. Speed only: the exact path is always
+    // within budget. docs/shading.md, "Level (b) only where it pays", has the measurement.
+    template <int NV>
+    bool too_small_for_segments(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
+        if (segment_min_interior_ <= 0) return false;
+        const std::int64_t cross = detail::mul_s64(std::int64_t(b.x) - a.x, std::int64_t(c.y) - a.y) -
+                                   detail::mul_s64(std::int64_t(c.x) - a.x, std::int64_t(b.y) - a.y);
+        const std::int32_t ylo = a.y < b.y ? (a.y < c.y ? a.y : c.y) : (b.y < c.y ? b.y : c.y);
+        const std::int32_t yhi = a.y > b.y ? (a.y > c.y ? a.y : c.y) : (b.y > c.y ? b.y : c.y);
+        // In subpixel^2 units: area - 2 * rows, against segment_min_interior pixels.
+        const std::int64_t area = (cross < 0 ? -cross : cross) / 2;
+        const std::int64_t ends = (std::int64_t(yhi - ylo) * 2) << sub_bits_;
+        return area - ends < (std::int64_t(segment_min_interior_) << (2 * sub_bits_));
     }
     void set_length(std::uint32_t len) {
         length_ = len;
@@ -318,6 +357,8 @@ private:
     bool whole_ = false, whole_fits_ = false, whole_known_ = false;
     std::uint32_t length_ = 1;
     int k_ = 0;
+    int sub_bits_ = 4;
+    int segment_min_interior_ = default_segment_min_interior;  // pixels (too_small_for_segments)
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
     struct no_whole_tests {};
     std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests

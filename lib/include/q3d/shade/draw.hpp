@@ -91,6 +91,7 @@ template <unsigned Features, class Target, class Depth, int MaxLights,
     draw_config c{};
     if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
     adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
+    shader.set_sub_bits(c.raster.sub_bits);
     return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
                                                      shader.triangle_hook(), shader, cache);
 }
