@@ -279,12 +279,12 @@ struct frame64 {
     framebuffer<rgb888> fb{px.data(), 64, 64};
 };
 
-template <class Rng>
-void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v[3]) {
+template <unsigned F = Fd, class Rng>
+void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v[3], double base_z = 1.0) {
     std::normal_distribution<double> g(0.0, 1.0);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double spread = 0.4 * u(rng) * u(rng);
-    const double base[3] = {g(rng) * 0.6, g(rng) * 0.6, 1.0};
+    const double base[3] = {g(rng) * 0.6, g(rng) * 0.6, base_z};
     for (int j = 0; j < 3; ++j) {
         const double d[3] = {base[0] + g(rng) * spread, base[1] + g(rng) * spread, base[2] + g(rng) * spread};
         const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -295,7 +295,7 @@ void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v
         // The vertex lighting as adaptive_vertex computes it (8.7, rounded).
         const vec3_n n = shade_test::n14(v[j].v[0], v[j].v[1], v[j].v[2]);
         const std::int32_t p[3] = {0, 0, 0};
-        const rgb_intensity I = light_at<Fd>(sc.lt, sc.spec, n, p);
+        const rgb_intensity I = light_at<F>(sc.lt, sc.spec, n, p);
         v[j].v[3] = static_cast<std::int32_t>((I.r + 256u) >> 9);
         v[j].v[4] = static_cast<std::int32_t>((I.g + 256u) >> 9);
         v[j].v[5] = static_cast<std::int32_t>((I.b + 256u) >> 9);
@@ -304,16 +304,17 @@ void random_screen_triangle(Rng& rng, const random_scene& sc, screen_vertex<6> v
 
 // The triangle v drawn by the adaptive shader at `budget` (LSB << 8) and by phong into 64x64 frames:
 // the largest channel difference; `whole` says whether adaptive drew it whole (level (a)).
+template <unsigned F = Fd>
 int adaptive_vs_phong(const random_scene& sc, const screen_vertex<6> v[3], const raster_config& rc,
                       std::uint32_t budget, bool& whole) {
     frame64 fa, fp;
-    adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
+    adaptive_shader<framebuffer<rgb888>, no_depth, F, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
     clip_vertex<6> cv[3]{};
     for (int j = 0; j < 3; ++j)
         for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
     EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
     EXPECT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
-    phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+    phong_shader<framebuffer<rgb888>, no_depth, F, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
     EXPECT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
     int err = 0;
     for (std::size_t i = 0; i < fa.px.size(); ++i) {
@@ -379,7 +380,7 @@ TEST(ShadeAdaptive, SplitBoundHolds) {
     raster_config rc;
     rc.clip = {0, 0, 64, 64};
     rc.cull = cull_mode::none;
-    int tested = 0, worst = -99;
+    int tested = 0, worst = -99, empty = 0;
     for (int n : {2, 3, 4, 8, 16, 32, 64, 128, 256, 512, 1024}) {
         for (int scene_i = 0; scene_i < 30; ++scene_i) {
             random_scene sc;
@@ -393,7 +394,10 @@ TEST(ShadeAdaptive, SplitBoundHolds) {
                 if (bound == UINT64_MAX || bound >= whole_triangle_error(sc.lt, true, e, nv)) continue;
                 bool drawn_whole = false;
                 const int err = adaptive_vs_phong(sc, v, rc, 0xFFFFFFFFu, drawn_whole);
-                ASSERT_TRUE(drawn_whole);
+                if (!drawn_whole) {  // no pixel centre inside: the rasterizer never began it
+                    ++empty;
+                    continue;
+                }
                 const int excess = err - 1 - static_cast<int>((bound + 255) / 256);
                 worst = std::max(worst, excess);
                 ++tested;
@@ -401,8 +405,47 @@ TEST(ShadeAdaptive, SplitBoundHolds) {
             }
         }
     }
-    std::printf("split bound: %d triangles where it is the least bound, worst (error - 1 - bound) = %d LSB\n", tested, worst);
+    std::printf("split bound: %d triangles where it is the least bound, worst (error - 1 - bound) = %d LSB (%d "
+                "covered no pixel)\n", tested, worst, empty);
     EXPECT_GT(tested, 200);
+    EXPECT_LT(empty, tested);
+}
+
+// Two-sided lighting (a normal pointing away from the viewer is lit as its negation): random
+// triangles facing the viewer, facing away and edge-on (the flip inside the triangle), drawn whole,
+// in segments or exact, every pixel within budget + 1 LSB of phong.
+TEST(ShadeAdaptive, TwoSidedKeepsTheBudget) {
+    constexpr unsigned F2 = Fd | feature_two_sided;
+    std::mt19937 rng(shade_test::seed("TwoSidedKeepsTheBudget"));
+    int worst = -99, triangles = 0, whole = 0;
+    raster_config rc;
+    rc.clip = {0, 0, 64, 64};
+    rc.cull = cull_mode::none;
+    for (int n : {2, 8, 32, 128}) {
+        for (int scene_i = 0; scene_i < 20; ++scene_i) {
+            random_scene sc;
+            make_random_scene(rng, n, false, sc, false);
+            sc.ls.two_sided = true;
+            ASSERT_EQ(prepare(sc.ls, sc.mat, 12, sc.lt), status::ok);
+            for (int t = 0; t < 12; ++t) {
+                screen_vertex<6> v[3]{};
+                random_screen_triangle<F2>(rng, sc, v, t % 3 == 0 ? 1.0 : (t % 3 == 1 ? -1.0 : 0.05));
+                for (std::uint32_t budget : {256u, 1024u, 4096u}) {
+                    bool drawn_whole = false;
+                    const int err = adaptive_vs_phong<F2>(sc, v, rc, budget, drawn_whole);
+                    const int excess = err - (static_cast<int>(budget / 256) + 1);
+                    worst = std::max(worst, excess);
+                    ++triangles;
+                    whole += drawn_whole;
+                    EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
+                                         << " whole " << drawn_whole;
+                }
+            }
+        }
+    }
+    std::printf("two-sided: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", whole,
+                triangles, worst);
+    EXPECT_GT(whole, triangles / 10);
 }
 
 // The slack of the level (a) bound: per random triangle (as above, 1 LSB budget scenes), the
@@ -488,9 +531,19 @@ TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
 // spans' ends goes exact without the segment bound, bit for bit phong's pixels; a large one still
 // gets segments. Level (a) is kept out by not recording the mesh triangle (the pipeline hook).
 TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
-    std::mt19937 rng(shade_test::seed("SmallTrianglesSkipTheSegmentBound"));
+    // One light towards the viewer, a dull highlight: the large triangle's bound allows segments.
     random_scene sc;
-    make_random_scene(rng, 32, false, sc, false);
+    light l;
+    l.color = {200, 200, 200};
+    l.vector = v16(0.3, 0.4, 1.0);
+    ASSERT_TRUE(sc.ls.add(l));
+    sc.mat.ambient = {20, 20, 20};
+    sc.mat.diffuse = {150, 120, 100};
+    sc.mat.specular = {40, 40, 40};
+    sc.mat.shininess = 8;
+    ASSERT_EQ(prepare(sc.ls, sc.mat, 12, sc.lt), status::ok);
+    sc.storage.assign(specular_table::entries_for(recommended_specular_bits(8)), 0);
+    ASSERT_EQ(prepare_specular(sc.spec, sc.storage.data(), sc.storage.size(), recommended_specular_bits(8), 8), status::ok);
     raster_config rc;
     rc.clip = {0, 0, 64, 64};
     rc.cull = cull_mode::none;

@@ -2,7 +2,7 @@
 // whole_triangle_error: the curvature form's upper test is never below whole_triangle_error's value,
 // the lower test says "cannot fit" only where that value is above the budget, on random triangles (every shininess
 // 2..1024 and 1, 1-3 directional lights from any side, saturating colours, 10-bit and recommended tables,
-// budgets 0.5-64 LSB); and the t^n tables' entries bound every t below them (nondecreasing).
+// budgets 1/256-64 LSB); and the t^n tables' entries bound every t below them (nondecreasing).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +47,7 @@ TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
             const eval_noise e{3, 3, table_error15(n, sc.spec.bits())};
             for (std::uint32_t i = 0; i <= 64; ++i)
                 spec_lo[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, n, true, false));
-            for (std::uint32_t budget : {128u, 256u, 1024u, 4096u, 16384u}) {
+            for (std::uint32_t budget : {1u, 8u, 15u, 128u, 256u, 1024u, 4096u, 16384u}) {  // below 16: the fixed term alone is over
                 whole_tests<4> wt;
                 wt.prepare(sc.lt, true, e, budget);
                 for (int t = 0; t < 40; ++t) {

@@ -91,6 +91,7 @@ template <class Target, class Depth, unsigned Features, int MaxLights = default_
 class adaptive_shader {
     static constexpr int nv_smooth = smooth_varyings<Features>;
     static constexpr bool has_whole = !needs_position(Features);
+    static constexpr bool two_sided = (Features & feature_two_sided) != 0;
 
 public:
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
@@ -140,6 +141,21 @@ public:
             }
         pending_ = true;
         whole_ = false;
+        if constexpr (two_sided) {
+            // The bounds are for one lighting function over the triangle: the front's, or with every
+            // normal flipped the back's (the same bounds of the negated normals); where the flip may
+            // fall inside the triangle, exact lighting.
+            const int side = facing_side(v);
+            if (side == 0) {
+                set_length(1);
+                pending_ = false;
+                return;
+            }
+            back_ = side < 0;
+            if (back_)
+                for (int j = 0; j < 3; ++j)
+                    for (int i = 0; i < 3; ++i) tri_.n[j][i] = -tri_.n[j][i];
+        }
         if constexpr (has_whole) {
             if (budget_ != 0 && mesh_vertices(v)) {
                 if (!whole_known_) {
@@ -216,6 +232,22 @@ private:
         r.dz = s.dz;
         ((r.v[I] = s.v[from + I], r.dv[I] = s.dv[from + I]), ...);
         return r;
+    }
+    // Two-sided lighting (evaluate.hpp: a normal is negated where u.z < 0, viewer at infinity): +1
+    // when every vertex normal has z >= 1 (so has every interpolated normal: no pixel flips), -1 when
+    // every one has z <= -4 (every pixel flips, with a margin for the planes' and unit_of's rounding),
+    // else 0. With a local viewer the flip depends on the position: 0.
+    template <int NV>
+    static int facing_side(const screen_vertex<NV>* const v[3]) {
+        if constexpr ((Features & feature_local_viewer) != 0) {
+            (void)v;
+            return 0;
+        } else {
+            const std::int32_t z0 = v[0]->v[2], z1 = v[1]->v[2], z2 = v[2]->v[2];
+            if (z0 >= 1 && z1 >= 1 && z2 >= 1) return 1;
+            if (z0 <= -4 && z1 <= -4 && z2 <= -4) return -1;
+            return 0;
+        }
     }
     // Whether every vertex of a rasterized triangle is one of the mesh triangle's (not clipped). An
     // unclipped triangle arrives in the mesh's order: that is tried first, without branches per value.
@@ -322,6 +354,14 @@ private:
     bool whole_level_fits() const {
         constexpr bool spec = (Features & feature_specular) != 0;
         const std::int32_t* n[3] = {mesh_v_[0], mesh_v_[1], mesh_v_[2]};
+        std::int32_t flipped[3][3];  // two-sided, seen from the back: the bounds of the negated normals
+        if constexpr (two_sided) {
+            if (back_)
+                for (int j = 0; j < 3; ++j) {
+                    for (int i = 0; i < 3; ++i) flipped[j][i] = -mesh_v_[j][i];
+                    n[j] = flipped[j];
+                }
+        }
         whole_geometry<MaxLights> g;
         if (measure_whole(*lt_, n, g)) {
             if (whole_tests_.fits(*lt_, g)) return true;  // first: the split bound may accept what cannot_fit rejects
@@ -354,6 +394,7 @@ private:
     triangle_record tri_{};             // the rasterized triangle
     std::int32_t mesh_v_[3][6]{};       // the mesh triangle's vertex varyings (level (a))
     bool pending_ = true;               // the segment length is still to be computed
+    bool back_ = false;                 // two-sided: the triangle is lit as its back (normals negated)
     bool whole_ = false, whole_fits_ = false, whole_known_ = false;
     std::uint32_t length_ = 1;
     int k_ = 0;

@@ -85,12 +85,14 @@ template <int MaxLights>
             const std::uint64_t range = std::uint64_t(hi - lo);
             hb = detail::pow_up15(std::uint64_t(hi), n);
             const std::uint64_t curv = detail::mul_u64(std::uint64_t(n) * (n - 1), detail::pow_up15(std::uint64_t(hi), n - 2));
-            cb = (detail::sat_mul(detail::mul_u64(range, range), curv) + (std::uint64_t(1) << 33) - 1) >> 33;
+            const std::uint64_t c = detail::sat_mul(detail::mul_u64(range, range), curv);
+            if (c >= (std::uint64_t(1) << 63)) return UINT64_MAX;  // saturated: no bound (wider than clean() admits)
+            cb = (c + (std::uint64_t(1) << 33) - 1) >> 33;
         }
         for (int c = 0; c < 3; ++c) {
             const std::uint64_t kd = t.kd[c], ks = t.ks[c];
             neg[c] += (detail::sat_mul(kd * a, fd) + (1u << 30) - 1) >> 30;
-            pos[c] += (kd >> 10) + 1;  // kd a (k_G - 1): a <= 1.001, k_G - 1 <= 2^-10
+            pos[c] += (kd >> 10) + 1;  // kd a (1 - 1/k_G) with a <= 1.001, 1 - 1/k_G <= 2^-11: a 2x margin
             if (hb == 0 && cb == 0) continue;
             const std::uint64_t kh = ks * hb;  // 8.8 x 1.15
             neg[c] += (detail::sat_mul(kh, fs) + (1u << 30) - 1) >> 30;

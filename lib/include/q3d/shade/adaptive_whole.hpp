@@ -126,6 +126,7 @@ public:
         spec_ = specular;
         upper_ = e.nl >= 0 && e.nl < 256 && e.nh >= 0 && e.nh < 256;  // whole_range_hi's K >= 1
         lower_limit_ = detail::sat_mul(std::uint64_t(6) * budget_q8, std::uint64_t(1) << 28);
+        lower_limit_ += (lower_limit_ >> 12) + 1;  // w^2's 2^-12 (cannot_fit); cannot wrap: <= 2^63
         upper_ = upper_ && (!specular || lt.shininess >= 2);
         const std::uint32_t n = std::uint32_t(lt.shininess);
         for (std::uint32_t b = 0; b <= 64 && upper_; ++b) {
@@ -158,9 +159,11 @@ public:
         }
     }
 
-    // Level (a) certainly does not fit: W2 w^2 / 6 > budget with W2 and w from below (w >= |n_i - n_j|
-    // as |N| <= 1; W2 at least 37/32 kd of each light lit at some vertex plus the specular weight at
-    // the largest vertex N.H from spec_lo, per channel as whole_triangle_error takes them).
+    // Level (a) certainly does not fit: W2 w^2 / 6 > budget with W2 and w from below. w^2 >=
+    // |n_i - n_j|^2 (1 - 2^-12): |N| <= 1 + 2^-13 and whole_triangle_error's approx_sqrt64 may be
+    // 2^-15.19 low, hence the threshold's factor 1 + 2^-12. W2 at least 37/32 kd of each light lit at
+    // some vertex plus the specular weight at the largest vertex N.H from spec_lo, per channel as
+    // whole_triangle_error takes them.
     [[nodiscard]] bool cannot_fit(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g,
                                   const std::uint32_t* spec_lo, bool specular) const {
         std::uint64_t w2[3] = {0, 0, 0};
@@ -196,8 +199,8 @@ public:
     // fixed term, within the budget.
     [[nodiscard]] bool fits(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g) const {
         terms r;
-        if (!clean(lt, g, r)) return false;
-        const std::uint64_t fixed_budget = budget_ > r.fixed ? budget_ - r.fixed : 0;
+        if (!clean(lt, g, r) || r.fixed > budget_) return false;
+        const std::uint64_t fixed_budget = budget_ - r.fixed;
         if (r.curvature <= fixed_budget) return true;
         if (r.fixed >= budget_ || r.curvature > 4 * std::uint64_t(fixed_budget)) return false;
         return split(lt, g, r) <= fixed_budget;
