@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "q3d/shade/adaptive_whole.hpp"
 #include "shade_test_util.hpp"
@@ -327,9 +328,35 @@ int adaptive_vs_phong(const random_scene& sc, const screen_vertex<6> v[3], const
 
 } // namespace
 
+namespace {
+// The worst (error - allowed) over checked triangles, how many, and how many were drawn whole.
+struct budget_tally {
+    int worst = -99, triangles = 0, whole = 0;
+};
+// The triangle v drawn by adaptive at each budget against phong: error <= budget + 1 LSB. where:
+// shininess, scene and trial, for the failure message.
+struct trial_id {
+    int n, scene, trial;
+};
+template <unsigned F>
+void check_budgets(const random_scene& sc, const screen_vertex<6> v[3], const raster_config& rc,
+                   std::initializer_list<std::uint32_t> budgets, budget_tally& tally, trial_id where) {
+    for (std::uint32_t budget : budgets) {
+        bool drawn_whole = false;
+        const int err = adaptive_vs_phong<F>(sc, v, rc, budget, drawn_whole);
+        const int excess = err - (static_cast<int>(budget / 256) + 1);
+        tally.worst = std::max(tally.worst, excess);
+        ++tally.triangles;
+        tally.whole += drawn_whole;
+        EXPECT_LE(excess, 0) << "n " << where.n << " scene " << where.scene << " trial " << where.trial << " budget "
+                             << budget << " whole " << drawn_whole;
+    }
+}
+} // namespace
+
 TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
     std::mt19937 rng(shade_test::seed("WholeTriangleKeepsTheBudget"));
-    int worst = -99, triangles = 0, whole = 0;
+    budget_tally tally;
     raster_config rc;
     rc.clip = {0, 0, 64, 64};
     rc.cull = cull_mode::none;
@@ -340,22 +367,13 @@ TEST(ShadeAdaptive, WholeTriangleKeepsTheBudget) {
             for (int t = 0; t < 10; ++t) {
                 screen_vertex<6> v[3]{};
                 random_screen_triangle(rng, sc, v);
-                for (std::uint32_t budget : {128u, 256u, 1024u, 4096u}) {
-                    bool drawn_whole = false;
-                    const int err = adaptive_vs_phong(sc, v, rc, budget, drawn_whole);
-                    const int excess = err - (static_cast<int>(budget / 256) + 1);
-                    worst = std::max(worst, excess);
-                    ++triangles;
-                    whole += drawn_whole;
-                    EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
-                                         << " whole " << drawn_whole;
-                }
+                check_budgets<Fd>(sc, v, rc, {128u, 256u, 1024u, 4096u}, tally, {n, scene_i, t});
             }
         }
     }
-    std::printf("whole triangles: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", whole,
-                triangles, worst);
-    EXPECT_GT(whole, triangles / 10);
+    std::printf("whole triangles: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", tally.whole,
+                tally.triangles, tally.worst);
+    EXPECT_GT(tally.whole, tally.triangles / 10);
 }
 
 namespace {
@@ -417,7 +435,7 @@ TEST(ShadeAdaptive, SplitBoundHolds) {
 TEST(ShadeAdaptive, TwoSidedKeepsTheBudget) {
     constexpr unsigned F2 = Fd | feature_two_sided;
     std::mt19937 rng(shade_test::seed("TwoSidedKeepsTheBudget"));
-    int worst = -99, triangles = 0, whole = 0;
+    budget_tally tally;
     raster_config rc;
     rc.clip = {0, 0, 64, 64};
     rc.cull = cull_mode::none;
@@ -430,22 +448,13 @@ TEST(ShadeAdaptive, TwoSidedKeepsTheBudget) {
             for (int t = 0; t < 12; ++t) {
                 screen_vertex<6> v[3]{};
                 random_screen_triangle<F2>(rng, sc, v, t % 3 == 0 ? 1.0 : (t % 3 == 1 ? -1.0 : 0.05));
-                for (std::uint32_t budget : {256u, 1024u, 4096u}) {
-                    bool drawn_whole = false;
-                    const int err = adaptive_vs_phong<F2>(sc, v, rc, budget, drawn_whole);
-                    const int excess = err - (static_cast<int>(budget / 256) + 1);
-                    worst = std::max(worst, excess);
-                    ++triangles;
-                    whole += drawn_whole;
-                    EXPECT_LE(excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
-                                         << " whole " << drawn_whole;
-                }
+                check_budgets<F2>(sc, v, rc, {256u, 1024u, 4096u}, tally, {n, scene_i, t});
             }
         }
     }
-    std::printf("two-sided: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", whole,
-                triangles, worst);
-    EXPECT_GT(whole, triangles / 10);
+    std::printf("two-sided: %d of %d triangles interpolated whole, worst (error - allowed) = %d LSB\n", tally.whole,
+                tally.triangles, tally.worst);
+    EXPECT_GT(tally.whole, tally.triangles / 10);
 }
 
 // The slack of the level (a) bound: per random triangle (as above, 1 LSB budget scenes), the
