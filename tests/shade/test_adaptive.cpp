@@ -522,18 +522,7 @@ TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
         ASSERT_EQ(div_s64(s, std::int64_t(b >> 1) + 1), s / (std::int64_t(b >> 1) + 1));
         const std::uint32_t x = std::uint32_t(rng() >> (32 + rng() % 32)), y = std::uint32_t(rng() >> (32 + rng() % 32));
         ASSERT_EQ(mul_shr15(x, y), (std::uint64_t(x) * y) >> 15);
-        std::int32_t p[3], q[3];
-        for (int c = 0; c < 3; ++c) {
-            const int sh = int(rng() % 17) + 14;  // differences around 2^15 and far above (< 2^31)
-            p[c] = std::int32_t(std::int64_t(rng() % (2u << sh)) - (1 << sh));
-            q[c] = std::int32_t(std::int64_t(rng() % (2u << sh)) - (1 << sh));
-        }
-        std::int64_t want = 0;
-        for (int c = 0; c < 3; ++c) want += std::int64_t(p[c] - q[c]) * (p[c] - q[c]);
-        ASSERT_EQ(dist2(p, q), std::uint64_t(want));
     }
-    const std::int32_t u[3] = {16384, -16384, 16384}, v[3] = {-16384, 16384, -16384};
-    EXPECT_EQ(dist2(u, v), 3ull << 30);
 }
 
 // The size shortcut (adaptive_shader::too_small_for_segments): a triangle with few pixels inside its

@@ -58,7 +58,7 @@ TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
                     ASSERT_TRUE(measure_whole(sc.lt, np, g));
                     const std::uint64_t full = whole_triangle_error(sc.lt, true, e, np);
                     const std::uint64_t upper = wt.upper_error(sc.lt, g), level = wt.level_error(sc.lt, g);
-                    const bool fits = full <= budget, lo = wt.cannot_fit(sc.lt, g, spec_lo, true);
+                    const bool fits = full <= budget, lo = wt.cannot_fit(sc.lt, g, spec_lo);
                     ++triangles;
                     full_fits += fits;
                     upper_fits += upper <= budget;

@@ -92,14 +92,14 @@ struct draw_transform {
     return small;
 }
 
-// transform_vertex, for an m with rows_are_small(m) when `small` (else transform_vertex itself): the
-// same values, each row by the inline dot_32x16_q14_small (six MULS; exact there, wide.hpp).
 // Row r of m by dot_32x16_q14_small, inline (a call per row costs a third of the row on the M0).
 [[nodiscard, gnu::always_inline]] constexpr inline q16_16 small_row(const mat4& m, const std::int16_t* p, int r) {
     const std::int32_t a[3] = {m.m[r][0].raw(), m.m[r][1].raw(), m.m[r][2].raw()};
     return q16_16::from_raw(geo::dot_32x16_q14_small(a, p, m.m[r][3].raw()));
 }
 
+// transform_vertex, for an m with rows_are_small(m) when `small` (else transform_vertex itself): the
+// same values, each row by the inline dot_32x16_q14_small (six MULS; exact there, wide.hpp).
 [[nodiscard]] constexpr vec4_16 transform_vertex(const mat4& m, const mesh& me, std::uint32_t i, bool small) {
     const std::int16_t* p = me.positions + 3 * static_cast<std::size_t>(i);
     if (!small) return transform_point(m, p);

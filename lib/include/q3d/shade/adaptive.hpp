@@ -113,15 +113,6 @@ inline constexpr bool slow_mul64 = false;
     return (std::uint64_t(a) * b) >> 15;
 }
 
-// |a - b|^2 of two int32 vectors (each difference taken in int32, as callers did), in 32 bits when
-// every |difference| <= 2^15 (unit q2_14 normals: the sum is then <= 3 * 2^30 < 2^32), else 64.
-[[nodiscard]] constexpr std::uint64_t dist2(const std::int32_t* a, const std::int32_t* b) {
-    const std::int32_t dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-    const std::uint32_t ax = abs_u32(dx), ay = abs_u32(dy), az = abs_u32(dz);
-    if (ax <= 32768u && ay <= 32768u && az <= 32768u) return ax * ax + ay * ay + az * az;
-    return std::uint64_t(std::int64_t(dx) * dx + std::int64_t(dy) * dy + std::int64_t(dz) * dz);
-}
-
 // a * b saturated at 2^63 (setup arithmetic): min(a * b, 2^63), exact, without a division or a
 // 64-bit multiply call. Both above 2^32: the product is >= 2^64. Else x = the one below 2^32 and
 // y = hi * 2^32 + lo the other: x * hi >= 2^31 already puts the product at 2^63 or more; otherwise

@@ -365,7 +365,7 @@ private:
         whole_geometry<MaxLights> g;
         if (measure_whole(*lt_, n, g)) {
             if (whole_tests_.fits(*lt_, g)) return true;  // first: the split bound may accept what cannot_fit rejects
-            if (whole_tests_.cannot_fit(*lt_, g, spec_curvature_lo_, spec)) return false;
+            if (whole_tests_.cannot_fit(*lt_, g, spec_curvature_lo_)) return false;
         }
         return whole_triangle_error(*lt_, spec, noise_, n) <= budget_;
     }

@@ -36,21 +36,24 @@ namespace detail {
 }
 } // namespace detail
 
-// What the split bound reads of a mesh triangle: whole_geometry's Gram terms plus the extremes of
-// |n_i|^2 and the vertex minimum of n_i.H (2.28).
-struct split_geometry {
-    std::int32_t d2 = 0;                 // max |n_i - n_j|^2
-    std::int32_t gmin = 0, gmax = 0;     // min, max |n_i|^2
+// What level (a)'s quick tests (adaptive_whole.hpp, whose measure_whole fills it) and the split bound
+// read of a mesh triangle (vertex normals n_i, q2_14 raw), 2.28 values, exact: the same integers
+// whole_triangle_error forms in 64 bits.
+template <int MaxLights>
+struct whole_geometry {
+    std::int32_t d2 = 0;     // max_ij |n_i - n_j|^2
+    std::int32_t nmin2 = 0;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
+    std::int32_t gmin = 0, gmax = 0;  // min_i, max_i |n_i|^2
+    std::int32_t lmin[MaxLights]{}, lmax[MaxLights]{}, hmin[MaxLights]{}, hmax[MaxLights]{};  // over i: n_i . L, n_i . H
 };
 
-// The bound above, 8.8 LSB, without the noise (UINT64_MAX: it does not apply). lit[k]: light k is lit
-// at every point (the caller checked N.L's range), else unlit everywhere (no term). lmax, hmin, hmax:
-// vertex extremes of n_i.L and n_i.H (2.28). The caller has also ruled out saturation.
+// The bound above, 8.8 LSB, without the noise (UINT64_MAX: it does not apply), from g (measure_whole,
+// adaptive_whole.hpp). lit[k]: light k is lit at every point (the caller checked N.L's range), else
+// unlit everywhere (no term). The caller has also ruled out saturation.
 template <int MaxLights>
 [[nodiscard]] inline std::uint64_t whole_split_error(const lighting<MaxLights>& lt, bool specular,
-                                                     const split_geometry& g, const bool* lit,
-                                                     const std::int32_t* lmax, const std::int32_t* hmin,
-                                                     const std::int32_t* hmax) {
+                                                     const whole_geometry<MaxLights>& g, const bool* lit) {
+    const std::int32_t *lmax = g.lmax, *hmin = g.hmin, *hmax = g.hmax;
     constexpr std::int32_t unit = 1 << 28, slack = 1 << 17;  // |n_i|^2 within 2^-11 of 1
     if (g.gmin < unit - slack || g.gmax > unit + slack || (specular && (lt.shininess < 2 || lt.shininess > 1024)))
         return UINT64_MAX;

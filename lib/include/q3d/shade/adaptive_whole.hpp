@@ -19,16 +19,6 @@
 
 namespace q3d::shade {
 
-// What the quick tests read of a mesh triangle (vertex normals n_i, q2_14 raw), 2.28 values, exact:
-// the same integers whole_triangle_error forms in 64 bits.
-template <int MaxLights>
-struct whole_geometry {
-    std::int32_t d2 = 0;     // max_ij |n_i - n_j|^2
-    std::int32_t nmin2 = 0;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
-    std::int32_t gmin = 0, gmax = 0;  // min_i, max_i |n_i|^2
-    std::int32_t lmin[MaxLights]{}, lmax[MaxLights]{}, hmin[MaxLights]{}, hmax[MaxLights]{};  // over i: n_i . L, n_i . H
-};
-
 namespace detail {
 // a . b in 32 bits, inline (as a lambda GCC -Os calls it: ~13 instructions a call on a Cortex-M0).
 [[nodiscard, gnu::always_inline]] inline std::int32_t dot3_32(const std::int32_t* a, const std::int32_t* b) {
@@ -165,7 +155,7 @@ public:
     // some vertex plus the specular weight at the largest vertex N.H from spec_lo, per channel as
     // whole_triangle_error takes them.
     [[nodiscard]] bool cannot_fit(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g,
-                                  const std::uint32_t* spec_lo, bool specular) const {
+                                  const std::uint32_t* spec_lo) const {
         std::uint64_t w2[3] = {0, 0, 0};
         for (int k = 0; k < lt.dir_count; ++k) {
             if (g.lmax[k] <= 0) continue;
@@ -173,7 +163,7 @@ public:
             const std::int32_t h = g.hmax[k];
             const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
             for (int c = 0; c < 3; ++c)
-                w2[c] += detail::diffuse_curvature(t.kd[c]) + (specular && h > 0 ? detail::mul_shr15(t.ks[c], spec_lo[bin]) : 0);
+                w2[c] += detail::diffuse_curvature(t.kd[c]) + (spec_ && h > 0 ? detail::mul_shr15(t.ks[c], spec_lo[bin]) : 0);
         }
         const std::uint64_t most = w2[0] > w2[1] ? (w2[0] > w2[2] ? w2[0] : w2[2]) : (w2[1] > w2[2] ? w2[1] : w2[2]);
         return detail::sat_mul(most, std::uint64_t(std::uint32_t(g.d2))) > lower_limit_;
@@ -254,8 +244,7 @@ private:
         return true;
     }
     std::uint64_t split(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g, const terms& r) const {
-        const split_geometry sg{g.d2, g.gmin, g.gmax};
-        return whole_split_error(lt, spec_, sg, r.lit, g.lmax, g.hmin, g.hmax);
+        return whole_split_error(lt, spec_, g, r.lit);
     }
     // An upper bound of whole_triangle_error's w^2 (w = approx_sqrt64(q) + 1, q = floor(d2 2^32 /
     // nmin2)), 2^-32 rad^2; nmin2 >= 3/4 in 2.28.

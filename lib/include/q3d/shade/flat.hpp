@@ -134,18 +134,16 @@ struct face_corners {
 };
 
 // The view-space x, y, z of corners i0, i1, i2: transform_point_xyz(model_view, position) each, the
-// same values. When every row of model_view is small (geometry/wide.hpp row_is_small: entries below
-// 32.0, translations within 2^14 units; one check per face) the nine rows are dot_32x16_q14_small,
-// inline (no call and no range logic per row); else transform_point_xyz. Built whole (an array of
-// vec3_16 would be zero-filled first: a memset call on the M0).
-// small: rows_are_small(mv, 3) (transform.hpp), computed by the caller once per draw.
+// same values. When every row of model_view is small (`small`: rows_are_small(mv, 3), transform.hpp,
+// which the caller computes once per draw) the nine rows are small_row, inline (no call and no range
+// logic per row); else transform_point_xyz. Built whole (an array of vec3_16 would be zero-filled
+// first: a memset call on the M0). The overload without `small` checks the rows itself.
 [[nodiscard]] inline face_corners face_positions(const mesh& m, const mat4& mv, bool small, std::uint32_t i0,
                                                  std::uint32_t i1, std::uint32_t i2) {
     const std::int16_t* pa = m.positions + 3 * static_cast<std::size_t>(i0);
     const std::int16_t* pb = m.positions + 3 * static_cast<std::size_t>(i1);
     const std::int16_t* pc = m.positions + 3 * static_cast<std::size_t>(i2);
     if (!small) return {transform_point_xyz(mv, pa), transform_point_xyz(mv, pb), transform_point_xyz(mv, pc)};
-    // Nine inline rows (small_row, transform.hpp): no call per corner or per row.
     return {{small_row(mv, pa, 0), small_row(mv, pa, 1), small_row(mv, pa, 2)},
             {small_row(mv, pb, 0), small_row(mv, pb, 1), small_row(mv, pb, 2)},
             {small_row(mv, pc, 0), small_row(mv, pc, 1), small_row(mv, pc, 2)}};
