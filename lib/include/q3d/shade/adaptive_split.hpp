@@ -39,12 +39,14 @@ namespace detail {
 // What level (a)'s quick tests (adaptive_whole.hpp, whose measure_whole fills it) and the split bound
 // read of a mesh triangle (vertex normals n_i, q2_14 raw), 2.28 values, exact: the same integers
 // whole_triangle_error forms in 64 bits.
+// No initialisers (a memset per triangle on the Cortex-M0): measure_whole writes every field, the
+// per-light ones for k < dir_count, which is all any reader looks at, before it returns true.
 template <int MaxLights>
 struct whole_geometry {
-    std::int32_t d2 = 0;     // max_ij |n_i - n_j|^2
-    std::int32_t nmin2 = 0;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
-    std::int32_t gmin = 0, gmax = 0;  // min_i, max_i |n_i|^2
-    std::int32_t lmin[MaxLights]{}, lmax[MaxLights]{}, hmin[MaxLights]{}, hmax[MaxLights]{};  // over i: n_i . L, n_i . H
+    std::int32_t d2;     // max_ij |n_i - n_j|^2
+    std::int32_t nmin2;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
+    std::int32_t gmin, gmax;  // min_i, max_i |n_i|^2
+    std::int32_t lmin[MaxLights], lmax[MaxLights], hmin[MaxLights], hmax[MaxLights];  // over i: n_i . L, n_i . H
 };
 
 // The bound above, 8.8 LSB, without the noise (UINT64_MAX: it does not apply), from g (measure_whole,

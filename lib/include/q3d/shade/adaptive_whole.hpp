@@ -205,9 +205,11 @@ public:
     }
 
 private:
+    // No initialisers (a memset per triangle on the Cortex-M0): clean() writes every field it returns
+    // true with (lit[k] for k < dir_count), and nothing reads them otherwise.
     struct terms {
-        std::uint64_t curvature = 0, fixed = 0;  // W2 w^2 / 6 and the fixed term (8.8), from above
-        bool lit[MaxLights]{};                    // lit at every point (else unlit everywhere)
+        std::uint64_t curvature, fixed;  // W2 w^2 / 6 and the fixed term (8.8), from above
+        bool lit[MaxLights];             // lit at every point (else unlit everywhere)
     };
     // The shared part of the upper bounds: false where a terminator may cross, n = 1 has its kink,
     // or a channel may saturate (the kink terms, which neither upper bound carries).
