@@ -4,6 +4,8 @@
 #                        mode's kernel is linked, so its code size is the mode's
 #   m0bench_all          all five modes chosen at run time (the size table), features fixed
 #   m0bench_all_features all five modes and all 8 feature sets chosen at run time (shade::with_features)
+# Q3D_M0_BENCH_HW_DIVIDE (Cortex-M0 builds only): link divider_model.S, the instruction-count model of
+# ports/mcu's RP2040 divider hook (run.sh's cortex-m0+hwdiv rows).
 # Q3D_M0_BENCH_MESHES: the folder holding m0_bunny.hpp, m0_teapot.hpp, m0_sphere.hpp, m0_icosphere.hpp
 # (q3d-sim meshc).
 set(Q3D_M0_BENCH_MESHES "" CACHE PATH "folder with the meshc headers m0_bunny/teapot/sphere.hpp")
@@ -11,6 +13,10 @@ if(NOT EXISTS "${Q3D_M0_BENCH_MESHES}/m0_icosphere.hpp")
   message(FATAL_ERROR "Q3D_M0_BENCH_MESHES='${Q3D_M0_BENCH_MESHES}' has no m0_icosphere.hpp (bench/m0/run.sh makes them)")
 endif()
 set(Q3D_M0_BENCH_DEFINES "" CACHE STRING "extra compile definitions of the programs (profile.sh: one row)")
+option(Q3D_M0_BENCH_HW_DIVIDE "link the RP2040 divider hook's instruction-count model (divider_model.S)" OFF)
+if(Q3D_M0_BENCH_HW_DIVIDE)
+  enable_language(ASM)
+endif()
 option(Q3D_M0_BENCH_TRADE_ROWS "also the full-frame trade rows (combined k 1..6, adaptive 0.5..8 LSB)" ON)
 
 set(m0bench_baremetal ${PROJECT_SOURCE_DIR}/tests/firmware/baremetal)
@@ -40,5 +46,8 @@ foreach(index RANGE 6)
     target_link_options(${target} PRIVATE -nostartfiles --specs=nano.specs -T${m0bench_baremetal}/mps2-an386.ld
       -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
     set_target_properties(${target} PROPERTIES LINK_DEPENDS ${m0bench_baremetal}/mps2-an386.ld)
+    if(Q3D_M0_BENCH_HW_DIVIDE)
+      target_sources(${target} PRIVATE divider_model.S)
+    endif()
   endif()
 endforeach()

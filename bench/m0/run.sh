@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # run.sh ROOT: the Cortex-M benchmark (./build.sh m0-bench).
 #  1. meshes: q3d-sim meshc (the dev build's q3d-sim) writes the bunny, teapot, sphere and icosphere headers;
-#  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os);
+#  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os), and the cortex-m0 ones
+#     again linked with divider_model.S (cpu "cortex-m0+hwdiv": the count with ports/mcu's RP2040
+#     division hook, src/rp2040_divider.S; docs/performance.md);
 #  3. runs each program under qemu-system-arm -icount shift=0 (mps2-an385 for the ARMv6-M code,
 #     mps2-an386 for the M4F) and natively on the host;
 #  4. fails unless every calibration is within 1 % and every frame CRC equals the host's (and every
@@ -43,12 +45,30 @@ targets=()
 for m in "${run_modes[@]}"; do targets+=("m0bench_$m"); done
 configure "$out/native" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$out/native" -j "$jobs" --target "${targets[@]}"
-for cpu in cortex-m0 cortex-m4f; do
-    configure "$out/$cpu" -DCMAKE_BUILD_TYPE=MinSizeRel \
-              -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi-$cpu.cmake"
+cpus=(cortex-m0 cortex-m4f cortex-m0+hwdiv)
+for cpu in "${cpus[@]}"; do
+    hw=OFF
+    tool=$cpu
+    [ "$cpu" = cortex-m0+hwdiv ] && { hw=ON; tool=cortex-m0; }
+    configure "$out/$cpu" -DCMAKE_BUILD_TYPE=MinSizeRel -DQ3D_M0_BENCH_HW_DIVIDE=$hw \
+              -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi-$tool.cmake"
     extra=()
     [ "$cpu" = cortex-m0 ] && for m in "${size_only[@]}"; do extra+=("m0bench_$m"); done
     cmake --build "$out/$cpu" -j "$jobs" --target "${targets[@]}" "${extra[@]}"
+done
+# The model must execute what the RP2040 hook executes: per entry point, the instructions from the
+# entry to its first return (the path of every non-zero divisor) in the two objects.
+arm-none-eabi-gcc -c "$root/ports/mcu/src/rp2040_divider.S" -o "$out/rp2040_divider.o"
+arm-none-eabi-gcc -c "$here/divider_model.S" -o "$out/divider_model.o"
+path_length() {  # object symbol: instructions from symbol to the first bx lr
+    arm-none-eabi-objdump -d "$1" | awk -v s="<$2>:" '$2 == s { on = 1; next }
+        on && /^ +[0-9a-f]+:/ { n++; if ($0 ~ /bx[ \t]+lr/) { print n; exit } }'
+}
+for s in __aeabi_uidiv __aeabi_idiv; do
+    hw=$(path_length "$out/rp2040_divider.o" $s)
+    model=$(path_length "$out/divider_model.o" $s)
+    echo "m0-bench: $s: $hw instructions a call in ports/mcu/src/rp2040_divider.S, $model in the model"
+    [ -n "$hw" ] && [ "$hw" = "$model" ] || { echo "m0-bench: the divider model differs from the RP2040 hook"; exit 1; }
 done
 built=$(date +%s)
 
@@ -65,7 +85,7 @@ run_qemu() {  # cpu mode
 for m in "${run_modes[@]}"; do
     "$out/native/bench/m0/m0bench_$m" >"$out/native/$m.txt" || echo "exit,$?" >>"$out/native/$m.txt"
 done
-for cpu in cortex-m0 cortex-m4f; do
+for cpu in "${cpus[@]}"; do
     for m in "${run_modes[@]}"; do
         run_qemu "$cpu" "$m" &
         while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
@@ -76,7 +96,7 @@ ran=$(date +%s)
 
 # 4. Checks: calibration, exit status, CRC against the host, per row.
 status=0
-for cpu in cortex-m0 cortex-m4f; do
+for cpu in "${cpus[@]}"; do
     for m in "${run_modes[@]}"; do
         txt="$out/$cpu/$m.txt"
         if ! awk -F, -v who="$cpu $m" '
@@ -108,7 +128,7 @@ done
 # 5. The CSV, the markdown tables and the size table.
 csv="$out/m0-bench.csv"
 echo "cpu,scene,mode,k,budget_lsb,band_lines,instructions,pixels,code_bytes,ram_bytes" >"$csv"
-for cpu in cortex-m0 cortex-m4f; do
+for cpu in "${cpus[@]}"; do
     for m in "${run_modes[@]}"; do
         code=$(bash "$here/code_bytes.sh" "$out/$cpu/bench/m0/m0bench_$m")
         awk -F, -v cpu="$cpu" -v code="$code" '$1 == "row" {
