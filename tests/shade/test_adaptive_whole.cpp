@@ -124,3 +124,93 @@ TEST(ShadeAdaptiveWhole, PowerDownIsALowerBound) {
         }
     }
 }
+
+namespace {
+
+// The largest sum_{i<j} l_i l_j e_ij over the simplex, from the squared edge lengths: the square of
+// the smallest circle around the three points (half the longest edge, or the circumradius when the
+// triangle is acute).
+double enclosing_exact(const std::int32_t e2[3]) {
+    double s[3] = {double(e2[0]), double(e2[1]), double(e2[2])};
+    std::sort(s, s + 3);
+    const double x = s[0], y = s[1], z = s[2];
+    if (x + y <= z) return z / 4;
+    return x * y * z / (2 * (x * y + y * z + z * x) - x * x - y * y - z * z);
+}
+
+} // namespace
+
+// enclosing_radius2 (adaptive_split.hpp) against the exact value on random normal triangles (the split
+// bound's |N|min comes from it), on a barycentric grid (the value is the maximum there), and on the
+// special shapes: no spread, equilateral (Jung's z / 3), right (z / 4).
+TEST(ShadeAdaptiveWhole, EnclosingRadiusBoundsTheBarycentricSum) {
+    std::mt19937 rng(shade_test::seed("EnclosingRadiusBoundsTheBarycentricSum"));
+    double worst_over = 0;
+    int acute = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        std::int32_t n[3][3];
+        random_normals(rng, n);
+        auto d2 = [&](int i, int j) {
+            std::int32_t s = 0;
+            for (int c = 0; c < 3; ++c) s += (n[i][c] - n[j][c]) * (n[i][c] - n[j][c]);
+            return s;
+        };
+        const std::int32_t e2[3] = {d2(1, 2), d2(0, 2), d2(0, 1)};
+        if (std::max({e2[0], e2[1], e2[2]}) >= (1 << 28)) continue;
+        const double exact = enclosing_exact(e2);
+        const double got = double(shade::detail::enclosing_radius2(e2));
+        ASSERT_GE(got, exact - 1e-6) << "trial " << trial;
+        if (exact > 1000) worst_over = std::max(worst_over, got / exact - 1);
+        acute += std::max({e2[0], e2[1], e2[2]}) * 2 < e2[0] + e2[1] + e2[2];
+        if (trial < 200) {  // the exact value is the maximum of the sum (grid of barycentrics)
+            double most = 0;
+            for (int a = 0; a <= 60; ++a)
+                for (int b = 0; a + b <= 60; ++b) {
+                    const double l0 = a / 60.0, l1 = b / 60.0, l2 = 1 - l0 - l1;
+                    most = std::max(most, l1 * l2 * e2[0] + l0 * l2 * e2[1] + l0 * l1 * e2[2]);
+                }
+            ASSERT_LE(most, exact * (1 + 1e-9) + 1e-6) << "trial " << trial;
+            ASSERT_GE(most, exact * 0.99) << "trial " << trial;
+        }
+    }
+    std::printf("enclosing_radius2: 20000 random triangles (%d acute), worst excess over the exact radius^2 %.2f %%\n",
+                acute, 100 * worst_over);
+    EXPECT_LE(worst_over, 1.0 / 47 + 1e-6);  // one sixteenth of t: 1 / (64 - j)
+    const std::int32_t none[3] = {0, 0, 0}, equal[3] = {3 << 20, 3 << 20, 3 << 20}, right[3] = {9 << 18, 16 << 18, 25 << 18};
+    EXPECT_EQ(shade::detail::enclosing_radius2(none), 0);
+    EXPECT_EQ(shade::detail::enclosing_radius2(equal), 1 << 20);
+    EXPECT_EQ(shade::detail::enclosing_radius2(right), (25 << 18) / 4);
+}
+
+// chord_gap_by_halves (adaptive_split.hpp): never below the exact largest gap between the chord of
+// max(0, t)^n over [lo, hi] and the function (the stationary point of chord - t^n, and t = 0 when lo
+// < 0), for shininesses 2..1024 and random ranges; and how much it saves over the one-piece bound.
+TEST(ShadeAdaptiveWhole, ChordGapByHalvesBoundsTheGap) {
+    std::mt19937 rng(shade_test::seed("ChordGapByHalvesBoundsTheGap"));
+    std::uniform_int_distribution<std::int32_t> hi_of(1, 32768), width(1, 8192);
+    double sum_ratio = 0;
+    int counted = 0;
+    for (std::uint32_t n : {2u, 3u, 5u, 8u, 16u, 32u, 64u, 128u, 256u, 512u, 1024u}) {
+        for (int trial = 0; trial < 4000; ++trial) {
+            const std::int32_t hi = hi_of(rng), lo = hi - width(rng);
+            const double a = lo / 32768.0, b = hi / 32768.0, nn = double(n);
+            auto h = [&](double t) { return t > 0 ? std::pow(t, nn) : 0.0; };
+            const double m = (h(b) - h(a)) / (b - a);
+            auto gap = [&](double t) { return h(a) + m * (t - a) - h(t); };
+            double exact = std::max(0.0, gap(std::max(a, 0.0)));
+            const double ts = std::pow(m / nn, 1.0 / (nn - 1));
+            if (ts > a && ts < b) exact = std::max(exact, gap(ts));
+            const std::uint64_t h_hi = shade::detail::pow_up15(std::uint64_t(hi), n);
+            const std::uint64_t curv = std::uint64_t(n) * (n - 1) * shade::detail::pow_up15(std::uint64_t(hi), n - 2);
+            const std::uint64_t got = shade::detail::chord_gap_by_halves(lo, hi, h_hi, curv, n);
+            ASSERT_GE(double(got), exact * 32768.0) << "n " << n << " lo " << lo << " hi " << hi;
+            const double range = hi - lo, one_piece = std::ceil(range * range * double(curv) / 8589934592.0);
+            if (one_piece > 64) {
+                sum_ratio += double(got) / one_piece;
+                ++counted;
+            }
+        }
+    }
+    std::printf("chord_gap_by_halves: 44000 ranges, on average %.2f of the one-piece bound (%d ranges where it exceeds 64 / 32768)\n",
+                sum_ratio / counted, counted);
+}

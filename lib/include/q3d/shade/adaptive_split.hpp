@@ -34,6 +34,50 @@ namespace detail {
     const std::uint64_t off = p / 64 + 4;
     return p > off ? p - off : 0;
 }
+// The chord bound C = max over [lo, hi] of chord(t) - h(t), h(t) = max(0, t)^n (n >= 2, convex and
+// nondecreasing), 1.15, from above, by one node at m = lo + floor(range / 2): with P the broken line
+// through lo, m, hi, chord - h = (chord - P) + (P - h), where chord - P is a tent whose top, at m, is
+// chord(m) - h(m) <= (h(lo) + h(hi)) / 2 - h(m) (m lies at or left of the middle, h(hi) >= h(lo)),
+// and P - h <= half^2 / 8 * h''(hi) on either piece (half = ceil(range / 2): h'' is nondecreasing).
+// So C <= that top + a quarter of the one-piece bound, and the top is the exact gap at m rather than
+// the curvature at the far end: near a highlight t^n's curvature at hi is many times its mean over
+// [lo, hi]. h_hi: h(hi) from above; curv: n(n-1) hi^(n-2) from above, 1.15 (as the caller has them).
+[[nodiscard]] inline std::uint64_t chord_gap_by_halves(std::int32_t lo, std::int32_t hi, std::uint64_t h_hi,
+                                                       std::uint64_t curv, std::uint32_t n) {
+    const std::int32_t m = lo + (hi - lo) / 2;
+    const std::uint64_t h_lo = lo > 0 ? pow_up15(std::uint64_t(lo), n) : 0;
+    const std::uint64_t h_m = m > 0 ? pow_dn15(std::uint64_t(m), n) : 0;
+    const std::uint64_t mean = (h_lo + h_hi + 1) / 2;
+    const std::uint64_t top = mean > h_m ? mean - h_m : 0;
+    const std::uint64_t half = std::uint64_t(hi - lo + 1) / 2;
+    const std::uint64_t c = sat_mul(mul_u64(half, half), curv);
+    if (c >= (std::uint64_t(1) << 63)) return UINT64_MAX;  // saturated: no bound
+    return top + ((c + (std::uint64_t(1) << 33) - 1) >> 33);
+}
+// The largest value over the triangle of sum_{i<j} l_i l_j |n_i - n_j|^2 (l its barycentrics), 2.28
+// from above, from the squared edge lengths e2 (2.28, each < 2^28): that sum is sum_i l_i |n_i - N|^2
+// for N = sum_i l_i n_i, whose largest value is the square of the smallest circle enclosing the
+// three normals. For a right or obtuse triangle that is half the longest edge, z / 4; for an acute
+// one the circumradius, z / (4 - t) with t = 4 cos^2 of the largest angle = (x + y - z)^2 / (x y)
+// in [0, 1] (that angle is 60-90 degrees). t is bracketed by sixteenths (products and compares, no
+// division but the last): z 16 / (64 - j) for the least j with 16 (x + y - z)^2 <= j x y. At most
+// z / 3 (j = 16: Jung's bound, which the split bound used before) and at least z / 4; within
+// 1/(64 - j) < 2.1 % of the exact radius^2 above it.
+[[nodiscard]] inline std::int32_t enclosing_radius2(const std::int32_t e2[3]) {
+    std::uint32_t x = std::uint32_t(e2[0]), y = std::uint32_t(e2[1]), z = std::uint32_t(e2[2]);
+    if (x > z) { const std::uint32_t t = x; x = z; z = t; }
+    if (y > z) { const std::uint32_t t = y; y = z; z = t; }
+    const std::int64_t u = std::int64_t(x) + y - z;
+    if (u <= 0) return std::int32_t((z + 3) / 4);
+    const std::uint64_t u16 = mul_u64(std::uint32_t(u), std::uint32_t(u)) * 16, xy = mul_u64(x, y);
+    std::uint64_t jxy = xy;
+    std::uint32_t j = 1;
+    while (j < 16 && u16 > jxy) {
+        jxy += xy;
+        ++j;
+    }
+    return std::int32_t((z * 16 + (64 - j) - 1) / (64 - j));
+}
 } // namespace detail
 
 // What level (a)'s quick tests (adaptive_whole.hpp, whose measure_whole fills it) and the split bound
@@ -43,6 +87,7 @@ namespace detail {
 // per-light ones for k < dir_count, which is all any reader looks at, before it returns true.
 template <int MaxLights>
 struct whole_geometry {
+    std::int32_t e2[3];  // |n_j - n_k|^2 for the edge opposite vertex i = 0, 1, 2
     std::int32_t d2;     // max_ij |n_i - n_j|^2
     std::int32_t nmin2;  // min_ij n_i . n_j (i = j included, as whole_triangle_error takes it)
     std::int32_t gmin, gmax;  // min_i, max_i |n_i|^2
@@ -59,8 +104,10 @@ template <int MaxLights>
     constexpr std::int32_t unit = 1 << 28, slack = 1 << 17;  // |n_i|^2 within 2^-11 of 1
     if (g.gmin < unit - slack || g.gmax > unit + slack || (specular && (lt.shininess < 2 || lt.shininess > 1024)))
         return UINT64_MAX;
-    // |N|^2 >= gmin - d2 / 3 (0x55555556 / 2^32 > 1/3), at least 1/2.
-    const std::int32_t n2 = g.gmin - std::int32_t(detail::mul_u64(std::uint32_t(g.d2), 0x55555556u) >> 32) - 1;
+    // |N|^2 = sum l_i |n_i|^2 - sum_{i<j} l_i l_j |n_i - n_j|^2 >= gmin - the enclosing radius^2, at
+    // least 1/2 (which needs d2 < 2^28, as enclosing_radius2 does).
+    if (g.d2 >= (1 << 28)) return UINT64_MAX;
+    const std::int32_t n2 = g.gmin - detail::enclosing_radius2(g.e2) - 1;
     if (n2 < (1 << 27)) return UINT64_MAX;
     // 1 / k_R = sqrt(n2 / gmax) >= sqrt(n2) / (2^14 (1 + 2^-12)), and approx_sqrt64 is within 2^-15.19:
     // q = 1 / k_R in 1.15 from below.
@@ -93,6 +140,8 @@ template <int MaxLights>
             const std::uint64_t c = detail::sat_mul(detail::mul_u64(range, range), curv);
             if (c >= (std::uint64_t(1) << 63)) return UINT64_MAX;  // saturated: no bound (wider than clean() admits)
             cb = (c + (std::uint64_t(1) << 33) - 1) >> 33;
+            const std::uint64_t halves = detail::chord_gap_by_halves(lo, hi, hb, curv, n);
+            cb = halves < cb ? halves : cb;
         }
         for (int c = 0; c < 3; ++c) {
             const std::uint64_t kd = t.kd[c], ks = t.ks[c];

@@ -47,7 +47,10 @@ template <int MaxLights>
     auto lesser = [](std::int32_t a, std::int32_t b) { return a < b ? a : b; };
     auto greater = [](std::int32_t a, std::int32_t b) { return a > b ? a : b; };
     g.nmin2 = lesser(lesser(lesser(g00, g11), lesser(g22, g01)), lesser(g02, g12));
-    g.d2 = greater(greater(g00 + g11 - 2 * g01, g00 + g22 - 2 * g02), g11 + g22 - 2 * g12);  // <= 4 * 16386^2 < 2^31
+    g.e2[0] = g11 + g22 - 2 * g12;  // each <= 4 * 16386^2 < 2^31
+    g.e2[1] = g00 + g22 - 2 * g02;
+    g.e2[2] = g00 + g11 - 2 * g01;
+    g.d2 = greater(greater(g.e2[0], g.e2[1]), g.e2[2]);
     g.gmin = lesser(lesser(g00, g11), g22);
     g.gmax = greater(greater(g00, g11), g22);
     for (int k = 0; k < lt.dir_count; ++k) {
