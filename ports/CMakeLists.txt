@@ -16,6 +16,8 @@ if(Q3D_INSTALL)
     install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/ DESTINATION include)
   endforeach()
   install(TARGETS q3d_ports EXPORT q3dTargets)
+  # The RP2040 division hook is a source file the firmware adds to its own build (docs/porting.md).
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/mcu/src/rp2040_divider.S DESTINATION share/q3d/ports/mcu)
 endif()
 
 # q3d::ports is always there (the README's firmware snippet links it); the Linux transport only with
