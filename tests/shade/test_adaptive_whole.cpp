@@ -2,7 +2,9 @@
 // whole_triangle_error: the curvature form's upper test is never below whole_triangle_error's value,
 // the lower test says "cannot fit" only where that value is above the budget, on random triangles (every shininess
 // 2..1024 and 1, 1-3 directional lights from any side, saturating colours, 10-bit and recommended tables,
-// budgets 1/256-64 LSB); and the t^n tables' entries bound every t below them (nondecreasing).
+// budgets 1/256-64 LSB); the t^n tables' entries bound every t below them (nondecreasing); and the
+// split bound's helpers (adaptive_split.hpp) against double: pow_up15 / pow_dn15 for every t and n,
+// the enclosing radius of three normals, the chord gap of t^n through its midpoint.
 #include <gtest/gtest.h>
 
 #include <algorithm>
