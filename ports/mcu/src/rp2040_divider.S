@@ -8,8 +8,9 @@
 @ write the dividend and the divisor, the quotient and remainder are valid 8 cycles later). q3d's
 @ results do not change: integer division is exact either way.
 @
-@ Each call executes 15 instructions (two for the zero test, two to mask interrupts, four branches that
-@ are the 8-cycle wait: a taken branch costs 2 cycles on the M0+). Interrupts are masked around the
+@ Each call executes 15 instructions: two for the zero test, three to mask interrupts and restore the
+@ mask, three for the operands and the base, four branches that are the 8-cycle wait (a taken branch
+@ costs 2 cycles on the M0+), two result loads and the return. Interrupts are masked around the
 @ divider's use, so a handler that divides cannot corrupt an interrupted division: the state of the
 @ divider is never shared across an interrupt. Division by zero returns what __aeabi_idiv0 returns
 @ for the saturated quotient (as libgcc does; its default returns the value it is given), with the
