@@ -3,7 +3,8 @@
 //   bench_shade --benchmark_filter=frame/teapot      whole frames (clear + draw), 240x240 RGB888 + depth
 //   bench_shade --benchmark_filter=span              one 240-pixel span per kernel (per-pixel cost)
 // Frames use the standard scene of host_sim/render/scene_setup.hpp (one directional + one point light,
-// shininess 32, viewer at infinity; dirframe/: the directional light only) through the same
+// shininess 32, viewer at infinity; dirframe/: the directional light only; localframe/: that light
+// with a local viewer) through the same
 // draw_mode() that render() and tradeoff use.
 // For figures that do not depend on the machine's load, count instructions with callgrind:
 //   valgrind --tool=callgrind bench_shade --benchmark_filter='frame/teapot/gouraud' --benchmark_min_time=0.01s
@@ -146,9 +147,13 @@ const bool registered = [] {
     const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
     // frame/: the standard scene (directional + point light); dirframe/: one directional light only
     // (the issue 10 targets' scene, where adaptive's level (a) applies).
+    // localframe/: the directional light with a local viewer (V and H per evaluated point).
     scene_params dir_only;
     dir_only.point_light = false;
-    for (const auto& [family, sp] : {std::pair{"frame/", scene_params{}}, std::pair{"dirframe/", dir_only}})
+    scene_params local = dir_only;
+    local.local_viewer = true;
+    for (const auto& [family, sp] : {std::pair{"frame/", scene_params{}}, std::pair{"dirframe/", dir_only},
+                                     std::pair{"localframe/", local}})
         for (const char* scene : {"sphere", "torus", "teapot", "bunny"})
             for (const bench_mode& m : modes()) {
                 auto* b = benchmark::RegisterBenchmark((std::string(family) + scene + "/" + m.name).c_str(),

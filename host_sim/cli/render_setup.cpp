@@ -31,6 +31,7 @@ void add_render_options(arg_parser& p, render_request& r, bool with_view) {
                         &r.view);
     p.uint_option("--seed", "N", "random seed (the fan scene's spokes)", &r.seed);
     p.flag("--reference", "render with the double-precision reference instead of lib/", &r.reference);
+    p.flag("--local-viewer", "light with the viewer at the eye (V per point) instead of at infinity", &r.local_viewer);
 }
 
 void add_camera_options(arg_parser& p, render_request& r) {
@@ -87,6 +88,7 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
     o.camera.fov = r.fov;
     o.seed = r.seed;
     o.reference = r.reference;
+    o.local_viewer = r.local_viewer;
     return o;
 }
 

@@ -26,6 +26,7 @@ struct render_request {
     int band = 0;
     std::uint32_t seed = 1;
     bool reference = false;
+    bool local_viewer = false;
 };
 
 // The largest image side accepted (the rasterizer's viewport limit is the library's business; this only

@@ -31,6 +31,7 @@ struct render_options {
     camera_params camera;       // camera.framed: the orbit camera of framing.hpp, else the scenes' fixed one
     int shininess = 32;
     bool point_light = true;    // one directional light plus (when true) one point light
+    bool local_viewer = false;  // a viewer at the eye (V per point) instead of at infinity
 };
 
 // Render `mesh` with the scene setup (camera fitted to the unit-size mesh, lights, material) into `out`

@@ -64,6 +64,7 @@ struct scene {
 template <class Shader>
 void begin(Shader& ad, const clip_vertex<6>* v) {
     ad.set_segment_min_interior(0);  // these spans carry no screen positions: the bound on every one
+    ad.set_freeze_min_pixels(0);     // and every triangle tried for one L and H (adaptive_freeze.hpp)
     EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, v));
     screen_vertex<6> sv[3]{};
     for (int j = 0; j < 3; ++j)
@@ -111,6 +112,7 @@ struct span_check {
     int excess = 0;
     int k = 0;
     std::uint32_t length = 1;
+    bool frozen = false;  // lit with one L and H (point lights, a local viewer)
 };
 
 template <unsigned Features>
@@ -126,7 +128,7 @@ span_check check_span(const random_span& r, const lighting<4>& lt, const specula
         const rgb888 a = ta.px[std::size_t(x)], b = tp.px[std::size_t(x)];
         err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
     }
-    return {err - (static_cast<int>(budget / 256) + 1), ad.k(), ad.segment_length()};
+    return {err - (static_cast<int>(budget / 256) + 1), ad.k(), ad.segment_length(), ad.frozen_triangle()};
 }
 
 // Random triangles x spans x 3 budgets: the adaptive kernel (whatever path it takes: exact, one
@@ -242,7 +244,7 @@ using shade_test::random_scene;
 TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
     std::mt19937 rng(shade_test::seed("BoundHoldsForAnyShininessLightAndSaturation"));
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    int worst = -99, trials = 0, interpolated = 0;
+    int worst = -99, trials = 0, interpolated = 0, frozen = 0, frozen_segments = 0;
     for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 256, 512, 1024}) {
         for (int scene_i = 0; scene_i < 40; ++scene_i) {
             const bool local = scene_i % 4 == 3;
@@ -258,14 +260,20 @@ TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
                     worst = std::max(worst, r.excess);
                     ++trials;
                     interpolated += r.length >= 2;
-                    EXPECT_LE(r.excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget;
+                    frozen += r.frozen;
+                    frozen_segments += r.frozen && r.length >= 2;
+                    EXPECT_LE(r.excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
+                                           << " frozen " << r.frozen << " length " << r.length;
                 }
             }
         }
     }
-    std::printf("random scenes: %d spans (%d interpolated), worst (error - allowed) = %d LSB\n", trials,
-                interpolated, worst);
+    std::printf("random scenes: %d spans (%d interpolated; %d frozen, %d of them interpolated), worst (error - "
+                "allowed) = %d LSB\n",
+                trials, interpolated, frozen, frozen_segments, worst);
     EXPECT_GT(interpolated, trials / 10);  // the bound is not so loose that the test only sees exact spans
+    EXPECT_GT(frozen, trials / 20);        // nor the freeze's error so loose that no triangle is frozen
+    EXPECT_GT(frozen_segments, 0);
 }
 
 // Level (a), the whole triangle interpolated from the exact vertex lighting: random triangles

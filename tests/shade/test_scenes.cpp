@@ -195,16 +195,19 @@ TEST(ShadeScenes, PointLightInsideTheMesh) {
 }
 
 // Issue 10's accuracy targets on the standard scenes with one directional light, n = 32 (and with
-// the standard point light as well), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB
-// of the reference, adaptive 4 LSB within 5 (the bound: budget + 1 against phong, phong <= 1).
+// the standard point light as well, and with a local viewer instead: the frozen triangles of
+// adaptive_freeze.hpp), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB of the
+// reference, adaptive 4 LSB within 5 (the bound: budget + 1 against phong, phong <= 1).
 TEST(ShadeScenes, AdaptiveTargetsAgainstTheReference) {
     for (const char* name : {"sphere", "torus", "teapot", "bunny"}) {
         const host_mesh m = scene_mesh(name);
-        for (bool point : {false, true})
+        for (const char* lights : {"dir      ", "dir+point", "dir local"})
             for (const auto& [w, h] : {std::pair{240, 240}, std::pair{320, 240}, std::pair{480, 320}}) {
+                const bool point = lights[3] == '+', local = lights[4] == 'l';
                 render_options o;
                 o.shininess = 32;
                 o.point_light = point;
+                o.local_viewer = local;
                 o.width = w;
                 o.height = h;
                 o.reference = true;
@@ -216,7 +219,7 @@ TEST(ShadeScenes, AdaptiveTargetsAgainstTheReference) {
                 o.budget_lsb = 4.0;
                 const image_error e4 = compare(draw(m, o), ref);
                 std::printf("%-7s %s %dx%d adaptive 1 LSB: max %d mean %.4f | 4 LSB: max %d mean %.4f\n", name,
-                            point ? "dir+point" : "dir      ", w, h, e1.max_abs, e1.mean_abs, e4.max_abs, e4.mean_abs);
+                            lights, w, h, e1.max_abs, e1.mean_abs, e4.max_abs, e4.mean_abs);
                 EXPECT_LE(e1.max_abs, 2) << name;
                 EXPECT_LE(e4.max_abs, 5) << name;
             }

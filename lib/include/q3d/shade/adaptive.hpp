@@ -230,6 +230,11 @@ struct segment_terms {
     return root << (sh / 2);
 }
 
+// |v|^2 of a vector whose components lie within +-2^31 (exact; 64-bit, setup only).
+[[nodiscard]] inline std::uint64_t length3_squared(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return std::uint64_t(detail::mul_s64(x, x)) + std::uint64_t(detail::mul_s64(y, y)) + std::uint64_t(detail::mul_s64(z, z));
+}
+
 // |v| of a vector of int32-range raw components (about 2^-15 relative error); 64-bit (setup only).
 [[nodiscard]] inline std::uint64_t length3(std::int64_t x, std::int64_t y, std::int64_t z) {
     const std::int64_t big = std::int64_t(1) << 31;

@@ -8,6 +8,9 @@
 //   (b) segments along its spans: exact ends, linear inside, of any length up to L_max (one segment
 //       for a span of n <= L_max + 1 pixels, else 2^k with k = floor(log2 L_max)).
 //   (c) exact per pixel (phong's loop), where segments would not fit the budget or not pay.
+// With point lights or a local viewer, (b) and (c) may run frozen: L, V and H taken once per
+// triangle where their error fits the budget (adaptive_freeze.hpp), the directional lights' fast
+// evaluation per pixel, and the segments bounded with what the freeze leaves of the budget.
 // The hooks, all in this one type:
 //   clip_triangle(v)         the pipeline's triangle hook (before clipping; triangle_hook() wraps it):
 //                            records the vertices, so level (a) is used only on fan triangles whose
@@ -16,7 +19,8 @@
 //   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
 //                            level (a) decision (adaptive_whole.hpp's quick tests, ~500 operations on
 //                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell),
-//                            and a reset of the lazily computed segment length;
+//                            the freeze decision (point lights, a local viewer), and a reset of the
+//                            lazily computed segment length;
 //   varyings_used()          then: the varyings the level reads (no planes are set up for the rest);
 //   operator()(span)         per span of n pixels: (a) when chosen; else n <= 2 or L_max < 2: (c);
 //                            else (b), L_max computed at the triangle's first span of 3+ pixels from
@@ -33,6 +37,7 @@
 #include "q3d/geometry/vertex.hpp"
 #include "q3d/raster/span.hpp"
 #include "q3d/shade/adaptive.hpp"
+#include "q3d/shade/adaptive_freeze.hpp"
 #include "q3d/shade/adaptive_triangle.hpp"
 #include "q3d/shade/adaptive_whole.hpp"
 #include "q3d/shade/combined.hpp"
@@ -87,11 +92,24 @@ struct adaptive_vertex {
 #endif
 inline constexpr int default_segment_min_interior = Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR;
 
+// adaptive_shader::too_small_to_freeze's default threshold, pixels (the triangle's area): below it
+// the per-pixel normalisations a frozen triangle saves cost less than freezing it (docs/shading.md,
+// "One L and H per triangle"). Q3D_ADAPTIVE_FREEZE_MIN_PIXELS overrides it at compile time.
+#ifndef Q3D_ADAPTIVE_FREEZE_MIN_PIXELS
+#define Q3D_ADAPTIVE_FREEZE_MIN_PIXELS 16
+#endif
+inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
+
 template <class Target, class Depth, unsigned Features, int MaxLights = default_max_lights>
 class adaptive_shader {
     static constexpr int nv_smooth = smooth_varyings<Features>;
     static constexpr bool has_whole = !needs_position(Features);
     static constexpr bool two_sided = (Features & feature_two_sided) != 0;
+    // Point lights or a local viewer: a triangle may be lit with one L and H (adaptive_freeze.hpp).
+    // Two-sided lighting with a local viewer is always exact (facing_side), so never frozen.
+    static constexpr bool can_freeze =
+        needs_position(Features) && !(two_sided && (Features & feature_local_viewer) != 0);
+    static constexpr unsigned frozen_features = frozen_features_of(Features);
 
 public:
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
@@ -100,7 +118,7 @@ public:
     // budget_q8: LSB << 8; k_max: the longest segments allowed (0..max_segment_k).
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
                     std::uint32_t budget_q8, int k_max = 6)
-        : kernel_(t, d, lt, spec, 0), gouraud_(t, d), lt_(&lt), spec_(&spec), budget_(budget_q8),
+        : kernel_(t, d, lt, spec, 0), gouraud_(t, d), frozen_(t, d, lt, spec), lt_(&lt), spec_(&spec), budget_(budget_q8),
           k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
         // The specular curvature weight of add_light_weights (directional lights, viewer at infinity)
         // at t = i / 64, not rounded up (1.15; it grows with t, so entry floor(64 t) bounds it from
@@ -141,6 +159,7 @@ public:
             }
         pending_ = true;
         whole_ = false;
+        if constexpr (can_freeze) frozen_.on = false;
         if constexpr (two_sided) {
             // The bounds are for one lighting function over the triangle: the front's, or with every
             // normal flipped the back's (the same bounds of the negated normals); where the flip may
@@ -165,6 +184,7 @@ public:
                 whole_ = whole_fits_;
             }
         }
+        if constexpr (can_freeze) frozen_.on = budget_ != 0 && !too_small_to_freeze(a, b, c) && freeze();
         if (!whole_ && too_small_for_segments(a, b, c)) {
             set_length(1);  // level (c) without the segment bound
             pending_ = false;
@@ -176,6 +196,8 @@ public:
     // The size below which a triangle that is not drawn whole goes exact without the segment bound
     // (pixels inside its spans' ends, estimated; 0: every triangle computes the bound).
     void set_segment_min_interior(int pixels) { segment_min_interior_ = pixels; }
+    // The area, pixels, below which a triangle is never frozen (0: every triangle is tried).
+    void set_freeze_min_pixels(int pixels) { freeze_min_pixels_ = pixels; }
 
     template <int NV>
     void operator()(const span<NV>& s) {
@@ -185,25 +207,24 @@ public:
                 return;
             }
         }
-        const span<nv_smooth> sm = slice<nv_smooth>(s, 0);
-        const int n = s.x1 - s.x0;
-        if (n <= 2) {  // both pixels would be segment ends: the exact path, without segment set-up
-            kernel_.set_k(0);
-            kernel_(sm);
-            return;
+        if constexpr (can_freeze) {
+            if (frozen_.on) {
+                draw_frozen(s);
+                return;
+            }
         }
-        if (pending_) {
-            set_length(cannot_pay(sm) ? 1u : pick_length(sm));
-            pending_ = false;
-        }
-        // L_max < 2: k = 0, combined_shader's exact (phong) loop; else one segment or 2^k ones.
-        kernel_.set_k(length_ < 2 ? 0 : (static_cast<std::uint32_t>(n - 1) <= length_ ? max_segment_k : k_));
-        kernel_(sm);
+        draw_segments<false>(kernel_, slice<nv_smooth>(s, 0));
     }
     // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings this triangle's spans read,
-    // the vertex lighting at level (a), else the normal (and position): no planes for the others.
+    // the vertex lighting at level (a), the normal alone when frozen, else the normal (and position):
+    // no planes for the others.
     [[nodiscard]] std::uint32_t varyings_used() const {
-        return whole_ ? 0x38u : (1u << nv_smooth) - 1u;
+        return whole_ ? 0x38u : (frozen_triangle() ? 0x7u : (1u << nv_smooth) - 1u);
+    }
+    // Whether the current triangle is lit with one L and H (adaptive_freeze.hpp).
+    [[nodiscard]] bool frozen_triangle() const {
+        if constexpr (can_freeze) return frozen_.on;
+        else return false;
     }
     // The level of the current triangle: whether it is interpolated whole (level (a)).
     [[nodiscard]] bool whole_triangle() const { return whole_; }
@@ -213,6 +234,59 @@ public:
     [[nodiscard]] std::uint32_t segment_length() const { return length_; }
 
 private:
+    // Levels (b) and (c) of a span with kernel `kern`: the exact one, or the frozen one with the
+    // frozen lighting and what the freeze left of the budget. Forced inline, so that the exact path
+    // compiles as it did with one kernel; the lighting and budget are read only where the segment
+    // length is computed (read per span, they cost a directional bunny frame 0.1 M, x86-64 callgrind).
+    template <bool Frozen, class Kernel, int M>
+    [[gnu::always_inline]] void draw_segments(Kernel& kern, const span<M>& sm) {
+        constexpr unsigned F = Frozen ? frozen_features : Features;
+        const int n = sm.x1 - sm.x0;
+        if (n <= 2) {  // both pixels would be segment ends: the exact path, without segment set-up
+            kern.set_k(0);
+            kern(sm);
+            return;
+        }
+        if (pending_) {
+            const lighting<MaxLights>& lt = lighting_of<Frozen>();
+            set_length(cannot_pay<F>(sm, lt, budget_of<Frozen>()) ? 1u : pick_length<F>(sm, lt, budget_of<Frozen>()));
+            pending_ = false;
+        }
+        // L_max < 2: k = 0, combined_shader's exact (phong) loop; else one segment or 2^k ones.
+        kern.set_k(length_ < 2 ? 0 : (static_cast<std::uint32_t>(n - 1) <= length_ ? max_segment_k : k_));
+        kern(sm);
+    }
+    // A frozen triangle's span, out of line: inlined beside the exact path it slows that path's
+    // register allocation (teapot, point light, 4 LSB: 15.77 M inlined, 15.71 M; x86-64 callgrind).
+    template <int NV>
+    [[gnu::noinline]] void draw_frozen(const span<NV>& s) {
+        draw_segments<true>(frozen_.kernel, slice<3>(s, 0));
+    }
+    template <bool Frozen>
+    [[nodiscard]] const lighting<MaxLights>& lighting_of() const {
+        if constexpr (Frozen) return frozen_.lights.lt;
+        else return *lt_;
+    }
+    template <bool Frozen>
+    [[nodiscard]] std::uint32_t budget_of() const {
+        if constexpr (Frozen) return frozen_.budget;
+        else return budget_;
+    }
+    // Freezes the current triangle's lights where their error fits the budget (adaptive_freeze.hpp).
+    bool freeze() {
+        freeze_lights<Features>(*lt_, *spec_, tri_, budget_, frozen_.lights);
+        if (frozen_.lights.error > budget_) return false;
+        frozen_.budget = budget_ - static_cast<std::uint32_t>(frozen_.lights.error);
+        frozen_.kernel.set_lighting(frozen_.lights.lt, *spec_);
+        return true;
+    }
+    // Twice the triangle's area, subpixel^2 (forced inline: a call costs the M0 more than the products).
+    template <int NV>
+    [[gnu::always_inline]] static std::int64_t twice_area(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) {
+        const std::int64_t cross = detail::mul_s64(std::int64_t(b.x) - a.x, std::int64_t(c.y) - a.y) -
+                                   detail::mul_s64(std::int64_t(c.x) - a.x, std::int64_t(b.y) - a.y);
+        return cross < 0 ? -cross : cross;
+    }
     static constexpr std::uint64_t most(const std::uint64_t* a) {
         return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]);
     }
@@ -270,20 +344,25 @@ private:
     template <int NV>
     bool too_small_for_segments(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
         if (segment_min_interior_ <= 0) return false;
-        const std::int64_t cross = detail::mul_s64(std::int64_t(b.x) - a.x, std::int64_t(c.y) - a.y) -
-                                   detail::mul_s64(std::int64_t(c.x) - a.x, std::int64_t(b.y) - a.y);
+        const std::int64_t area2 = twice_area(a, b, c);
         const std::int32_t ylo = a.y < b.y ? (a.y < c.y ? a.y : c.y) : (b.y < c.y ? b.y : c.y);
         const std::int32_t yhi = a.y > b.y ? (a.y > c.y ? a.y : c.y) : (b.y > c.y ? b.y : c.y);
         // In subpixel^2 units: area - 2 * rows, against segment_min_interior pixels.
-        const std::int64_t area = (cross < 0 ? -cross : cross) / 2;
+        const std::int64_t area = area2 / 2;
         const std::int64_t ends = (std::int64_t(yhi - ylo) * 2) << sub_bits_;
         return area - ends < (std::int64_t(segment_min_interior_) << (2 * sub_bits_));
+    }
+    // Whether a triangle's area is below freeze_min_pixels_ (begin_triangle: then it is not frozen).
+    template <int NV>
+    bool too_small_to_freeze(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
+        return twice_area(a, b, c) < (std::int64_t(freeze_min_pixels_) << (2 * sub_bits_ + 1));
     }
     void set_length(std::uint32_t len) {
         length_ = len;
         k_ = 0;
         while (k_ < max_segment_k && (2u << k_) <= len) ++k_;
     }
+    // Per triangle, out of line (inlined, it lengthens the per-span path: ./build.sh m0-profile).
     // A cheap lower bound of what triangle_weights and pick_length would compute (~30 operations a
     // light): the turn rate is at least |dN/dx| (|N| <= 1 over the triangle); w2 at least 37/32 * kd
     // of every light lit at some vertex (N.L has the sign of a linear function for directional
@@ -293,12 +372,12 @@ private:
     // per channel. When even that fails a 2-pixel segment, the full bound (~2-3k operations) would
     // too: the triangle goes the exact way without computing it. The exact path is always within
     // budget, so this shortcut can only cost speed, never accuracy.
-    template <int NV>
-    bool cannot_pay(const span<NV>& s) const {
-        constexpr bool spec_lo = (Features & feature_specular) != 0 && (Features & feature_local_viewer) == 0;
+    template <unsigned F, int NV>
+    [[gnu::noinline]] bool cannot_pay(const span<NV>& s, const lighting<MaxLights>& lt, std::uint32_t budget) const {
+        constexpr bool spec_lo = (F & feature_specular) != 0 && (F & feature_local_viewer) == 0;
         std::uint64_t w2lo[3] = {0, 0, 0}, w1lo[3] = {0, 0, 0};  // 8.8 LSB, per channel
-        for (int i = 0; i < lt_->dir_count; ++i) {
-            const light_term& t = lt_->dir[i];
+        for (int i = 0; i < lt.dir_count; ++i) {
+            const light_term& t = lt.dir[i];
             std::int32_t lo = INT32_MAX, hi = INT32_MIN, h = INT32_MIN;  // vertex N.L range, max N.H (2.28)
             for (int j = 0; j < 3; ++j) {
                 const std::int32_t* n = tri_.n[j];
@@ -320,10 +399,10 @@ private:
                     for (int c = 0; c < 3; ++c) w2lo[c] += detail::mul_shr15(t.ks[c], spec_curvature_lo_[bin]);
             }
         }
-        if constexpr ((Features & feature_point_lights) != 0) {
+        if constexpr ((F & feature_point_lights) != 0) {
             // The sign of N.L at each vertex, exact: n_j . (P_light - p_j), positions in varying units.
-            for (int i = 0; i < lt_->point_count; ++i) {
-                const light_term& t = lt_->point[i];
+            for (int i = 0; i < lt.point_count; ++i) {
+                const light_term& t = lt.point[i];
                 bool lit = false, dark = false;
                 for (int j = 0; j < 3; ++j) {
                     const std::int32_t* n = tri_.n[j];
@@ -346,7 +425,7 @@ private:
                                  std::uint64_t(std::int64_t(s.dv[2]) * s.dv[2]);
         const std::uint64_t w = approx_sqrt64(d2) >> 14;
         if (w >= (1u << 16)) return true;
-        return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget_);
+        return !segment_fits(2, static_cast<std::uint32_t>(w), most(w2lo), most(w1lo), budget);
     }
     // Level (a) for the recorded mesh triangle: the quick tests first (adaptive_whole.hpp: upper
     // bounds that accept, the curvature one's and the split one's; a lower bound of the curvature
@@ -369,23 +448,37 @@ private:
         }
         return whole_triangle_error(*lt_, spec, noise_, n) <= budget_;
     }
-    template <int NV>
-    std::uint32_t pick_length(const span<NV>& s) const {
-        const triangle_bound b = triangle_weights<Features>(*lt_, *spec_, tri_);
+    template <unsigned F, int NV>
+    [[gnu::noinline]] std::uint32_t pick_length(const span<NV>& s, const lighting<MaxLights>& lt, std::uint32_t budget) const {
+        const triangle_bound b = triangle_weights<F>(lt, *spec_, tri_);
         const std::int32_t dn[3] = {s.dv[0], s.dv[1], s.dv[2]};
         std::uint64_t w = normal_turn_rate(dn, b.nmin);
-        if constexpr (needs_position(Features)) {
+        if constexpr (needs_position(F)) {
             if (b.points) {
                 const std::int32_t dp[3] = {s.dv[3], s.dv[4], s.dv[5]};
                 w += (std::uint64_t(point_turn_rate(dp, b.dist_min)) * b.gain_q8 + 255) >> 8;
             }
         }
-        if (b.w.fixed >= budget_) return 1;  // the gate's jump and the noise alone use the budget up
+        if (b.w.fixed >= budget) return 1;  // the gate's jump and the noise alone use the budget up
         return choose_length(w >= (1u << 16) ? (1u << 16) : static_cast<std::uint32_t>(w), b.w.w2, b.w.w1,
-                             budget_ - static_cast<std::uint32_t>(b.w.fixed), k_max_);
+                             budget - static_cast<std::uint32_t>(b.w.fixed), k_max_);
     }
+    // The frozen triangles' kernel and lighting (adaptive_freeze.hpp); nothing without point lights
+    // or a local viewer.
+    struct frozen_part {
+        frozen_lights<MaxLights> lights;
+        combined_shader<Target, Depth, frozen_features, MaxLights> kernel;
+        std::uint32_t budget = 0;  // what the freeze leaves of the budget
+        bool on = false;           // the current triangle is frozen
+        frozen_part(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec)
+            : lights(frozen_base(lt)), kernel(t, d, lights.lt, spec, 0) {}
+    };
+    struct no_frozen_part {
+        no_frozen_part(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
+    };
     kernel kernel_;
     gouraud_shader<Target, Depth> gouraud_;
+    std::conditional_t<can_freeze, frozen_part, no_frozen_part> frozen_;
     const lighting<MaxLights>* lt_;
     const specular_table* spec_;
     std::uint32_t budget_;
@@ -400,6 +493,7 @@ private:
     int k_ = 0;
     int sub_bits_ = 4;
     int segment_min_interior_ = default_segment_min_interior;  // pixels (too_small_for_segments)
+    int freeze_min_pixels_ = default_freeze_min_pixels;        // pixels (begin_triangle)
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
     struct no_whole_tests {};
     std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests

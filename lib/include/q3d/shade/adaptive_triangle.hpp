@@ -73,6 +73,35 @@ struct half_turn {
 }
 } // namespace detail
 
+// Where a triangle lies, for point lights and a local viewer: the centroid of its vertex positions
+// (position-varying units, truncated), the radius about it that holds them (+2 for the truncation),
+// and with a local viewer (the eye at the origin) the centroid's distance, the unit vector towards the
+// eye and how far that turns over the triangle (q14 rad, turn_q14 + 4). 64-bit setup.
+struct triangle_place {
+    std::int64_t cen[3] = {0, 0, 0};
+    std::uint64_t radius = 0;
+    std::uint64_t eye_dist = 0;
+    vec3_n view = normal_default;
+    std::int64_t view_turn = 0;
+};
+
+template <bool LocalViewer>
+[[nodiscard]] inline triangle_place place_of(const triangle_record& st) {
+    triangle_place r;
+    for (int c = 0; c < 3; ++c) r.cen[c] = (std::int64_t(st.p[0][c]) + st.p[1][c] + st.p[2][c]) / 3;
+    for (int j = 0; j < 3; ++j) {
+        const std::uint64_t d = length3(st.p[j][0] - r.cen[0], st.p[j][1] - r.cen[1], st.p[j][2] - r.cen[2]);
+        r.radius = d > r.radius ? d : r.radius;
+    }
+    r.radius += 2;  // the centroid's truncation
+    if constexpr (LocalViewer) {
+        r.eye_dist = length3(r.cen[0], r.cen[1], r.cen[2]);
+        r.view = detail::unit64(-r.cen[0], -r.cen[1], -r.cen[2]);
+        r.view_turn = detail::turn_q14(r.radius, r.eye_dist) + 4;
+    }
+    return r;
+}
+
 // The per-triangle bounds of adaptive.hpp for the triangle recorded in `state`. 64-bit setup.
 // Evaluation noise (q14 units of N.L / N.H): u = unit_of(N) is within 3 of the exact unit vector
 // (shift rounding 0.87 plus normalize_n's 1 LSB per component, as a vector); a per-point L, V or H
@@ -84,28 +113,19 @@ template <unsigned Features, int MaxLights>
     constexpr bool local_viewer = (Features & feature_local_viewer) != 0;
     const normal_cone cone = make_cone(st.n[0], st.n[1], st.n[2]);
     light_weights w{};
-    std::int64_t cen[3] = {0, 0, 0};  // centroid, position-varying units
-    std::uint64_t radius = 0;
-    vec3_n view = normal_default;
-    std::int64_t view_turn = 0;
+    triangle_place pl;
     std::uint64_t dist_min = UINT64_MAX, gain = 256;
     eval_noise e{};
     if constexpr (specular) e.table15 = table_error15(lt.shininess, spec.bits());
     (void)spec;
     if constexpr (needs_position(Features)) {
-        for (int c = 0; c < 3; ++c) cen[c] = (std::int64_t(st.p[0][c]) + st.p[1][c] + st.p[2][c]) / 3;
-        for (int j = 0; j < 3; ++j) {
-            const std::uint64_t d = length3(st.p[j][0] - cen[0], st.p[j][1] - cen[1], st.p[j][2] - cen[2]);
-            radius = d > radius ? d : radius;
-        }
-        radius += 2;  // the centroid's truncation
-        if constexpr (local_viewer) {
-            const std::uint64_t d = length3(cen[0], cen[1], cen[2]);
-            dist_min = d > radius ? d - radius : 0;
-            view = detail::unit64(-cen[0], -cen[1], -cen[2]);
-            view_turn = detail::turn_q14(radius, d) + 4;
-        }
+        pl = place_of<local_viewer>(st);
+        if constexpr (local_viewer) dist_min = pl.eye_dist > pl.radius ? pl.eye_dist - pl.radius : 0;
     }
+    const std::int64_t* cen = pl.cen;
+    const std::uint64_t radius = pl.radius;
+    const vec3_n view = pl.view;
+    const std::int64_t view_turn = pl.view_turn;
     for (int i = 0; i < lt.dir_count; ++i) {
         const light_term& t = lt.dir[i];
         vec3_n h = t.h;

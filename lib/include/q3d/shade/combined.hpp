@@ -71,6 +71,11 @@ public:
     }
     // k is clamped to 0..max_segment_k.
     constexpr void set_k(int k) { k_ = k < 0 ? 0 : (k > max_segment_k ? max_segment_k : k); }
+    // Another lighting for the spans that follow, prepared as the constructor prepares its own (the
+    // adaptive kernel's frozen triangles: adaptive_freeze.hpp; a few dozen words copied).
+    constexpr void set_lighting(const lighting<MaxLights>& lt, const specular_table& spec) {
+        light_ = exact_light<Features, MaxLights>(lt, spec, 0u);
+    }
     [[nodiscard]] constexpr int k() const { return k_; }
 
     template <int NV>
