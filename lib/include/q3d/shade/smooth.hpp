@@ -91,6 +91,11 @@ public:
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr phong_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec)
         : target_(&t), depth_(d), light_(lt, spec, fast ? channel_round : 0u) {}
+    // Another lighting for the spans that follow, prepared as the constructor prepares its own (the
+    // adaptive kernel's frozen triangles: adaptive_freeze.hpp).
+    constexpr void set_lighting(const lighting<MaxLights>& lt, const specular_table& spec) {
+        light_ = exact_light<Features, MaxLights>(lt, spec, fast ? channel_round : 0u);
+    }
 
     template <int NV>
     void operator()(const span<NV>& s) const {
