@@ -118,7 +118,7 @@ public:
     // budget_q8: LSB << 8; k_max: the longest segments allowed (0..max_segment_k).
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
                     std::uint32_t budget_q8, int k_max = 6)
-        : kernel_(t, d, lt, spec, 0), exact_(t, d, lt, spec), gouraud_(t, d), frozen_(t, d, lt, spec), lt_(&lt), spec_(&spec), budget_(budget_q8),
+        : kernel_(t, d, lt, spec, 0), gouraud_(t, d), frozen_(t, d, lt, spec), lt_(&lt), spec_(&spec), budget_(budget_q8),
           k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
         // The specular curvature weight of add_light_weights (directional lights, viewer at infinity)
         // at t = i / 64, not rounded up (1.15; it grows with t, so entry floor(64 t) bounds it from
@@ -213,7 +213,7 @@ public:
                 return;
             }
         }
-        draw_segments<false>(kernel_, exact_, slice<nv_smooth>(s, 0));
+        draw_segments<false>(kernel_, slice<nv_smooth>(s, 0));
     }
     // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings this triangle's spans read,
     // the vertex lighting at level (a), the normal alone when frozen, else the normal (and position):
@@ -238,12 +238,12 @@ private:
     // frozen lighting and what the freeze left of the budget. Forced inline, so that the exact path
     // compiles as it did with one kernel; the lighting and budget are read only where the segment
     // length is computed (read per span, they cost a directional bunny frame 0.1 M, x86-64 callgrind).
-    template <bool Frozen, class Kernel, class Exact, int M>
-    [[gnu::always_inline]] void draw_segments(Kernel& kern, Exact& exact, const span<M>& sm) {
+    template <bool Frozen, class Kernel, int M>
+    [[gnu::always_inline]] void draw_segments(Kernel& kern, const span<M>& sm) {
         constexpr unsigned F = Frozen ? frozen_features : Features;
         const int n = sm.x1 - sm.x0;
         if (n <= 2) {  // both pixels would be segment ends: the exact path, without segment set-up
-            draw_exact(kern, exact, sm);
+            draw_exact<F>(kern, sm);
             return;
         }
         if (pending_) {
@@ -251,31 +251,30 @@ private:
             set_length(cannot_pay<F>(sm, lt, budget_of<Frozen>()) ? 1u : pick_length<F>(sm, lt, budget_of<Frozen>()));
             pending_ = false;
         }
-        if (length_ < 2) {  // L_max < 2: exact
-            draw_exact(kern, exact, sm);
+        if (length_ < 2) {  // L_max < 2: the exact path (level (c))
+            draw_exact<F>(kern, sm);
             return;
         }
         kern.set_k(static_cast<std::uint32_t>(n - 1) <= length_ ? max_segment_k : k_);  // one segment or 2^k ones
         kern(sm);
     }
-    // Level (c): phong_shader's loop on the directional fast path (its evaluation inlined; through
-    // combined_shader at k = 0 it is a call per pixel on the Cortex-M0), else combined_shader at
-    // k = 0. The same pixels either way (ExactPathIsPhongBitForBit).
-    template <class Kernel, class Exact, int M>
-    static void draw_exact(Kernel& kern, Exact& exact, const span<M>& sm) {
-        if constexpr (std::is_same_v<Exact, no_exact>) {
-            (void)exact;
+    // Level (c), every pixel evaluated: combined_shader::exact (phong_shader's loop on the directional
+    // fast path); with point lights or a local viewer the kernel itself at k = 0, whose loop is then
+    // inlined here (through exact() it measured 0.1 M dearer a bunny frame, x86-64 callgrind).
+    template <unsigned F, class Kernel, int M>
+    static void draw_exact(Kernel& kern, const span<M>& sm) {
+        if constexpr (needs_position(F)) {
             kern.set_k(0);
             kern(sm);
         } else {
-            exact(sm);
+            kern.exact(sm);
         }
     }
     // A frozen triangle's span, out of line: inlined beside the exact path it slows that path's
     // register allocation (teapot, point light, 4 LSB: 15.77 M inlined, 15.71 M; x86-64 callgrind).
     template <int NV>
     [[gnu::noinline]] void draw_frozen(const span<NV>& s) {
-        draw_segments<true>(frozen_.kernel, frozen_.exact, slice<3>(s, 0));
+        draw_segments<true>(frozen_.kernel, slice<3>(s, 0));
     }
     template <bool Frozen>
     [[nodiscard]] const lighting<MaxLights>& lighting_of() const {
@@ -293,7 +292,6 @@ private:
         if (frozen_.lights.error > budget_) return false;
         frozen_.budget = budget_ - static_cast<std::uint32_t>(frozen_.lights.error);
         frozen_.kernel.set_lighting(frozen_.lights.lt, *spec_);
-        frozen_.exact.set_lighting(frozen_.lights.lt, *spec_);
         return true;
     }
     // Twice the triangle's area, subpixel^2 (forced inline: a call costs the M0 more than the products).
@@ -484,25 +482,15 @@ private:
     struct frozen_part {
         frozen_lights<MaxLights> lights;
         combined_shader<Target, Depth, frozen_features, MaxLights> kernel;
-        phong_shader<Target, Depth, frozen_features, MaxLights> exact;
         std::uint32_t budget = 0;  // what the freeze leaves of the budget
         bool on = false;           // the current triangle is frozen
         frozen_part(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec)
-            : lights(frozen_base(lt)), kernel(t, d, lights.lt, spec, 0), exact(t, d, lights.lt, spec) {}
+            : lights(frozen_base(lt)), kernel(t, d, lights.lt, spec, 0) {}
     };
     struct no_frozen_part {
         no_frozen_part(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
     };
-    // Level (c)'s own kernel: phong_shader where the lights are directional with a viewer at infinity.
-    // With point lights or a local viewer the per-pixel normalisations dominate, and combined_shader's
-    // loop at k = 0 measured cheaper there (bench_shade frame/bunny/adaptive4: 26.39 against 26.50 M,
-    // x86-64 callgrind), so no second kernel.
-    struct no_exact {
-        no_exact(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
-    };
-    using exact_kernel = std::conditional_t<needs_position(Features), no_exact, phong_shader<Target, Depth, Features, MaxLights>>;
     kernel kernel_;
-    exact_kernel exact_;
     gouraud_shader<Target, Depth> gouraud_;
     std::conditional_t<can_freeze, frozen_part, no_frozen_part> frozen_;
     const lighting<MaxLights>* lt_;

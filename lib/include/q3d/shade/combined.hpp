@@ -66,7 +66,7 @@ public:
     using pixel_type = typename Target::pixel_type;
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
     constexpr combined_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec, int k)
-        : target_(&t), depth_(d), light_(lt, spec, 0u) {
+        : target_(&t), depth_(d), light_(lt, spec, 0u), exact_(t, d, lt, spec) {
         set_k(k);
     }
     // k is clamped to 0..max_segment_k.
@@ -75,21 +75,25 @@ public:
     // adaptive kernel's frozen triangles: adaptive_freeze.hpp; a few dozen words copied).
     constexpr void set_lighting(const lighting<MaxLights>& lt, const specular_table& spec) {
         light_ = exact_light<Features, MaxLights>(lt, spec, 0u);
+        if constexpr (phong_loop) exact_.set_lighting(lt, spec);
     }
     [[nodiscard]] constexpr int k() const { return k_; }
 
     template <int NV>
     void operator()(const span<NV>& s) const {
+        if constexpr (phong_loop) {
+            if (k_ == 0 || s.x1 - s.x0 <= 2) {  // every pixel is a segment end: no segment set-up
+                exact_(s);
+                return;
+            }
+        }
         depth_cursor<Depth> z(depth_, s);
         run_writer<Target> out(*target_, s.y);
         const int k = k_, seg = 1 << k_, n = s.x1 - s.x0;
         std::uint32_t v[NV], dv[NV], dseg[NV];
         load_varyings(s, v, dv);
-        if (k == 0 || n <= 2) {  // every pixel is a segment end: phong_shader's loop, no segment set-up
-            for (int x = s.x0; x < s.x1; ++x) {
-                if (z.pass(x)) out.put(x, pack<pixel_type>(eval<NV>(v)));
-                for (int c = 0; c < NV; ++c) v[c] += dv[c];
-            }
+        if (k == 0 || n <= 2) {  // every pixel is a segment end (not phong_loop): no segment set-up
+            every_pixel(z, out, s, v, dv);
             return;
         }
         for (int i = 0; i < NV; ++i) dseg[i] = dv[i] << k;  // modular: dv * 2^k
@@ -126,7 +130,31 @@ public:
         }
     }
 
+    // The span with every pixel evaluated (phong_shader's pixels): what operator() does at k = 0 and on
+    // spans of 1-2 pixels, and the adaptive kernel's level (c).
+    template <int NV>
+    void exact(const span<NV>& s) const {
+        if constexpr (phong_loop) {
+            exact_(s);
+        } else {
+            depth_cursor<Depth> z(depth_, s);
+            run_writer<Target> out(*target_, s.y);
+            std::uint32_t v[NV], dv[NV];
+            load_varyings(s, v, dv);
+            every_pixel(z, out, s, v, dv);
+        }
+    }
+
 private:
+    // Every pixel evaluated, from varyings v stepping by dv (forced inline: operator()'s own loop).
+    template <int NV>
+    Q3D_SHADE_HOT void every_pixel(depth_cursor<Depth>& z, run_writer<Target>& out, const span<NV>& s, std::uint32_t* v,
+                                   const std::uint32_t* dv) const {
+        for (int x = s.x0; x < s.x1; ++x) {
+            if (z.pass(x)) out.put(x, pack<pixel_type>(eval<NV>(v)));
+            for (int c = 0; c < NV; ++c) v[c] += dv[c];
+        }
+    }
     template <int NV>
     rgb_intensity eval(const std::uint32_t* v) const {
         return light_.template at<NV>(v);
@@ -134,6 +162,15 @@ private:
     Target* target_;
     Depth* depth_;
     exact_light<Features, MaxLights> light_;
+    // Spans whose every pixel is a segment end, on the directional fast path: phong_shader's loop,
+    // whose evaluation is inlined (-Os keeps eval() out of line for its several call sites here: a
+    // call per pixel on the Cortex-M0). With point lights or a local viewer this class's own loop
+    // measured cheaper (x86-64 callgrind, docs/shading.md). The same pixels either way.
+    static constexpr bool phong_loop = !needs_position(Features);
+    struct no_phong {
+        constexpr no_phong(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
+    };
+    std::conditional_t<phong_loop, phong_shader<Target, Depth, Features, MaxLights>, no_phong> exact_;
     int k_ = 0;
 };
 
