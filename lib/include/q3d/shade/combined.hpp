@@ -16,9 +16,9 @@
 //       end, with the normal extrapolated along the span, and the step stays a shift.
 // Measured (docs/shading.md): reciprocal is as fast and more accurate near silhouettes.
 // k = 0 is exactly phong_shader (every pixel is an end point): tests/shade checks bit equality. At
-// k = 0 and on spans of 1-2 pixels the kernel runs phong's per-pixel loop itself (no segment set-up:
-// what adaptive_shader relies on for its exact path), and a last segment of one pixel needs no
-// reciprocal (measured: docs/shading.md).
+// k = 0 and on spans of 1-2 pixels the kernel runs a per-pixel loop without segment set-up (exact(),
+// also adaptive_shader's exact path): phong_shader's own on the directional fast path, else its own;
+// and a last segment of one pixel needs no reciprocal (measured: docs/shading.md).
 // Per pixel: 3 adds, 3 rounding shifts, a pack, the depth test; per segment one exact evaluation.
 #pragma once
 #include <cstdint>
