@@ -126,23 +126,21 @@ struct point_view {
     std::int64_t lturn = 0, dnl = 0;
     bool lit = false;
 };
-[[nodiscard]] inline bool point_of(const light_term& t, const triangle_place& pl, const triangle_record& st,
-                                   point_view& r) {
+[[nodiscard]] inline bool point_of(const light_term& t, const triangle_place& pl, point_view& r) {
     for (int c = 0; c < 3; ++c) r.d[c] = (t.p[c] >> 8) - pl.cen[c];
     const std::uint64_t dist = length3(r.d[0], r.d[1], r.d[2]);
     if (dist <= pl.radius + 1) return false;
     r.lturn = turn_q14(pl.radius, dist) + 4;
     r.dnl = r.lturn + 3 + 3 + 1;
-    r.lit = lights_a_vertex(t, st);
     return true;
 }
 
 // A quick test that a point light turns too much over the triangle for its diffuse error to fit
 // `budget` (8.8 LSB): the radius is at least half the longest edge e, the distance at most |P_light -
 // p_0| + the radius, so the turn is at least r / (D + r) for r = e / 2 and D = that distance. A
-// speed shortcut only, for a light that lights a vertex (then the full error holds kd * dNL).
+// speed shortcut only, for a light that lights a vertex (lights_a_vertex: then the full error holds
+// kd * dNL; else it may hold no diffuse term for it).
 [[nodiscard]] inline bool turns_too_much(const light_term& t, const triangle_record& st, std::uint32_t budget) {
-    if (!lights_a_vertex(t, st)) return false;  // the full error may hold no diffuse term for it
     std::uint64_t e2 = 0;
     for (int j = 0; j < 3; ++j) {
         const std::int32_t* a = st.p[j];
@@ -171,16 +169,18 @@ inline void freeze_lights(const lighting<MaxLights>& lt, const specular_table& s
     constexpr bool points = (Features & feature_point_lights) != 0;
     f.error = UINT64_MAX;
     if (!f.possible || !detail::positions_small(st)) return;
+    detail::point_view pv[points ? MaxLights : 1];
     if constexpr (points)
-        for (int i = 0; i < lt.point_count; ++i)
-            if (detail::turns_too_much(lt.point[i], st, budget)) return;
+        for (int i = 0; i < lt.point_count; ++i) {
+            pv[i].lit = detail::lights_a_vertex(lt.point[i], st);
+            if (pv[i].lit && detail::turns_too_much(lt.point[i], st, budget)) return;
+        }
     const triangle_place pl = place_of<local_viewer>(st);
     if (local_viewer && pl.eye_dist <= pl.radius + 1) return;
-    detail::point_view pv[points ? MaxLights : 1];
     if constexpr (points) {
         std::uint64_t lo[3] = {0, 0, 0};  // the diffuse part of the error: a lower bound of the whole
         for (int i = 0; i < lt.point_count; ++i) {
-            if (!detail::point_of(lt.point[i], pl, st, pv[i])) return;
+            if (!detail::point_of(lt.point[i], pl, pv[i])) return;
             if (pv[i].lit)
                 for (int c = 0; c < 3; ++c) lo[c] += (detail::mul_u64(lt.point[i].kd[c], std::uint64_t(pv[i].dnl)) + 16383) >> 14;
         }

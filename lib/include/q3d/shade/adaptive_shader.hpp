@@ -294,9 +294,9 @@ private:
         frozen_.kernel.set_lighting(frozen_.lights.lt, *spec_);
         return true;
     }
-    // Twice the triangle's area, subpixel^2 (forced inline: a call costs the M0 more than the products).
+    // Twice the triangle's area, subpixel^2.
     template <int NV>
-    [[gnu::always_inline]] static std::int64_t twice_area(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) {
+    static std::int64_t twice_area(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) {
         const std::int64_t cross = detail::mul_s64(std::int64_t(b.x) - a.x, std::int64_t(c.y) - a.y) -
                                    detail::mul_s64(std::int64_t(c.x) - a.x, std::int64_t(b.y) - a.y);
         return cross < 0 ? -cross : cross;
