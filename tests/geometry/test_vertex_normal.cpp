@@ -43,7 +43,7 @@ TEST(GeometryVertexNormal, UnitNormalWithinOneLsb) {
                                      {1, 1, 1}, {-3, 5, 7}, {std::int64_t(1) << 40, std::int64_t(1) << 40, -(std::int64_t(1) << 40)}};
     for (const auto& v : edges) worst = worst_error(v, worst);
     std::printf("unit_normal worst error %.3f LSB (seed %u)\n", worst, seed);
-    EXPECT_LE(worst, 0.94);
+    EXPECT_LE(worst, 0.88);  // the analytic bound (shade/vertex.hpp)
     const vec3_n zero = shade::unit_normal(0, 0, 0);
     EXPECT_EQ(zero.z.raw(), normal_default.z.raw());
 }

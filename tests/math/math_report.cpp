@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     row("recip_q16_16 (LSB; 2^-16 rel. above 1.0)", "10^6 random raws, abs(raw) >= 3", recip_q16_16_rel_error(seed, 1000000));
     row("rsqrt32 (LSB of m)", "x in [1, 2^17]", rsqrt_error_range(1, 1u << 17));
     row("rsqrt32 (LSB of m)", "m << 16, m in [2^14, 2^16)", rsqrt_error_mantissas());
+    row("rsqrt32 (LSB of m)", "every line position (every uint32 in effect)", rsqrt_error_lines());
     row("rsqrt32 (LSB of m)", "10^6 random uint32", rsqrt_error_random(seed, 1000000));
     row("normalize_n (q2_14 LSB)", "all of [-24, 24]^3", normalize_n_error_cube(24));
     row("normalize_n (q2_14 LSB)", "axes, diagonals, all c", normalize_n_error_axes());

@@ -87,6 +87,17 @@ error_stat rsqrt_error_random(std::uint64_t seed, std::uint32_t count) {
     for (std::uint32_t i = 0; i < count; ++i) add_rsqrt(e, static_cast<std::uint32_t>(rng()) | 1u);
     return e;
 }
+error_stat rsqrt_error_lines() {
+    error_stat e;
+    for (std::uint32_t top = 128; top < 256; ++top)  // 1 and the 7 index bits
+        for (std::uint32_t r = 0; r < 65536; ++r)
+            for (std::uint32_t hi = 0; hi < 2; ++hi) {
+                const std::uint32_t u = ((top << 16) | r) << (7 + hi);
+                add_rsqrt(e, u);
+                add_rsqrt(e, u | ((1u << (7 + hi)) - 1u));
+            }
+    return e;
+}
 error_stat recip_error_range(std::uint32_t lo, std::uint32_t hi) {
     error_stat e;
     for (std::uint64_t x = lo; x <= hi; ++x) add_recip(e, static_cast<std::uint32_t>(x));

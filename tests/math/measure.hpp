@@ -28,6 +28,9 @@ error_stat cos_q16_16_error();
 error_stat rsqrt_error_range(std::uint32_t lo, std::uint32_t hi);       // every x in [lo, hi]
 error_stat rsqrt_error_mantissas();                                       // x = m << 16, m in [2^14, 2^16)
 error_stat rsqrt_error_random(std::uint64_t seed, std::uint32_t count);  // uniform 32-bit x
+// Every (interval, 16-bit position) of rsqrt32's lines, at both ends of the bits below them (its
+// result depends on those two only, the exact value is monotone in the rest): every uint32 in effect.
+error_stat rsqrt_error_lines();
 error_stat recip_error_range(std::uint32_t lo, std::uint32_t hi);
 error_stat recip_error_mantissas();                                       // x = m << 16, m in [2^15, 2^16)
 error_stat recip_error_random(std::uint64_t seed, std::uint32_t count);

@@ -13,10 +13,10 @@ using namespace q3d_test;
 
 namespace {
 // Bounds per component in q2_14 LSB against double. Deterministic sets: the measured maxima
-// (0.733 for [-24, 24]^3, 0.647 for the axes set; docs/fixed-point.md) so a regression shows.
-// Random sweeps: the analytic bound 0.94 (rsqrt32's 0.874 LSB of m, i.e. 2^-15.19 relative over
-// every uint32, times 16384, plus the final rounding's 0.5); the sweeps measure ~0.76.
-constexpr double normalize_n_small_bound = 0.74, normalize_n_axes_bound = 0.65, normalize_n_bound = 0.94;
+// (0.705 for [-24, 24]^3, 0.685 for the axes set; docs/fixed-point.md) so a regression shows.
+// Random sweeps: the analytic bound 0.88 (rsqrt32's 0.755 LSB of m, i.e. 2^-15.40 relative over
+// every uint32, times 16384, plus the final rounding's 0.5); the sweeps measure ~0.75.
+constexpr double normalize_n_small_bound = 0.71, normalize_n_axes_bound = 0.69, normalize_n_bound = 0.88;
 
 void report(const char* name, const error_stat& e) {
     std::printf("q3d-math: %s: %s\n", name, describe(e).c_str());
@@ -109,8 +109,8 @@ void expect_no_clamp(std::int32_t x, std::int32_t y, std::int32_t z) {
 }
 } // namespace
 
-// The per-pixel unit_component has no clamp: rsqrt32's bound (< 2^-15.19 relative, every uint32) keeps
-// |c| * 2^14 / |v| below 16384.44 before rounding. Every 16-bit component on an axis (the largest a
+// The per-pixel unit_component has no clamp: rsqrt32's bound (< 2^-15.40 relative, every uint32) keeps
+// |c| * 2^14 / |v| below 16384.38 before rounding. Every 16-bit component on an axis (the largest a
 // component gets: S = c^2) and next to one, and a seeded sweep, give the clamped form's bits.
 TEST(NormalizeN, ComponentNeedsNoClamp) {
     for (std::int32_t c = -32767; c <= 32767; ++c) {

@@ -1,4 +1,4 @@
-// tests/math/test_rsqrt.cpp - rsqrt32: table entries, exhaustive 16-bit domains, random sweep.
+// tests/math/test_rsqrt.cpp - rsqrt32: table entries, every line position, exhaustive 16-bit domains, random sweep.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,9 +13,10 @@ using namespace q3d;
 using namespace q3d_test;
 
 namespace {
-// Asserted bound, in LSB of the mantissa m: the maximum over every uint32 (0.874, measured by
-// q3d_math_report --exhaustive32; docs/fixed-point.md), so no sweep can legitimately exceed it.
-constexpr double rsqrt_bound = 0.875;
+// Asserted bound, in LSB of the mantissa m: the maximum over every uint32 (0.755, measured by
+// q3d_math_report --exhaustive32 and by EveryLinePosition; docs/fixed-point.md), so no sweep can
+// legitimately exceed it.
+constexpr double rsqrt_bound = 0.755;
 
 void report(const char* name, const error_stat& e) {
     std::printf("q3d-math: %s: %s\n", name, describe(e).c_str());
@@ -23,11 +24,26 @@ void report(const char* name, const error_stat& e) {
 }
 } // namespace
 
+// Each line against the formula of rsqrt.hpp in double (within the rounding: a value within 10^-6 of
+// a half may round either way on another libm).
 TEST(Rsqrt, TableEntries) {
     for (int i = 0; i < 256; ++i) {
-        const double u = i < 128 ? 1.0 + (i + 0.5) / 128.0 : 2.0 + (i - 128 + 0.5) / 64.0;
-        EXPECT_EQ(detail::rsqrt_table[i], std::lround(65536.0 / std::sqrt(u))) << i;
+        const double h = i < 128 ? 1.0 / 128 : 1.0 / 64, ua = i < 128 ? 1 + i * h : 2 + (i - 128) * h;
+        auto f = [](double u) { return 1048576.0 / std::sqrt(u); };
+        const double s = (f(ua + h) - f(ua)) / h, ut = std::pow(-s / 524288.0, -2.0 / 3.0);
+        const double excess = f(ua) + s * (ut - ua) - f(ut);
+        const double a = f(ua) - excess / 2 - 0.5, b = -s * h;
+        const std::uint32_t w = detail::rsqrt_lines[i];
+        EXPECT_LE(std::fabs(double(w >> 12) - a), 0.5 + 1e-6) << i;
+        EXPECT_LE(std::fabs(double(w & 0xFFFu) - b), 0.5 + 1e-6) << i;
     }
+}
+
+// Every uint32 in effect (measure.hpp: rsqrt_error_lines).
+TEST(Rsqrt, EveryLinePosition) {
+    const error_stat e = rsqrt_error_lines();
+    report("rsqrt32 every line position", e);
+    EXPECT_LE(e.max_err, rsqrt_bound);
 }
 
 TEST(Rsqrt, EvenPowersOfTwoExactAndRanges) {
@@ -73,13 +89,10 @@ scaled_u16 rsqrt32_clz(std::uint32_t x) {
     const int k = clz32(x) & ~1;
     const std::uint32_t u = x << k;
     const std::uint32_t hi = u >> 31;
-    const std::uint32_t y0 = detail::rsqrt_table[((u >> (23 + hi)) & 0x7Fu) | (hi << 7)];
-    const std::uint32_t uy = (u >> 16) * y0 + (((u & 0xFFFFu) * y0) >> 16);
-    const std::uint32_t uyy = (uy >> 16) * y0 + (((uy & 0xFFFFu) * y0) >> 16);
-    const std::int32_t e = detail::wrap_to<std::int32_t>(0x40000000u - uyy);
-    const std::int32_t y0s = static_cast<std::int32_t>(y0);
-    const std::int32_t y1 = (y0s << 8) + ((y0s * (e >> 8)) >> 15);
-    std::uint32_t m = static_cast<std::uint32_t>((y1 + 128) >> 8);
+    const std::uint32_t t = u >> (7 + hi);
+    const std::uint32_t w = detail::rsqrt_lines[((t >> 16) & 0x7Fu) | (hi << 7)];
+    const std::uint32_t y = (w >> 12) - (((w & 0xFFFu) * (t & 0xFFFFu)) >> 16);
+    std::uint32_t m = (y + 8u) >> 4;
     const std::uint32_t carry = m >> 16;
     m >>= carry;
     return {m, 31 - (k >> 1) - static_cast<int>(carry)};

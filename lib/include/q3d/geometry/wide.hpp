@@ -298,7 +298,8 @@ struct squares_parts {
 // The estimates of isqrt62_newton and unit_fraction14_newton (below), before their exact checks.
 namespace detail {
 // sqrt(s) for 2^58 <= s < 2^62 to within a few units, from inv = rsqrt32(floor(s / 2^30))
-// (1/sqrt(s) = inv.m * 2^-(inv.shift + 15) * (1 + e), |e| < 2^-15.19):
+// (1/sqrt(s) = inv.m * 2^-(inv.shift + 15) * (1 + e), |e| < 2^-15.40; the figures below were derived
+// for rsqrt32's earlier bound 2^-15.19 and hold a fortiori):
 //   x0 = t * inv * 2^15 (t = floor(s / 2^30)) = sqrt(s) (1 + e), truncated by at most 4;
 //   one Newton step x1 = x0 + (s - x0^2) / (2 sqrt(s)), the division a product by the same inv:
 //   the first-order terms cancel, x1 = sqrt(s) (1 - 1.5 e^2 - ...) (at most 2.3 below), and the
@@ -349,8 +350,9 @@ namespace detail {
 
 // floor(n * 2^14 / d + 1/2) for 0 <= n <= d (unit_fraction14_split's result) where d =
 // isqrt62_newton(s, inv), 2^29 <= d < 2^31, and inv = rsqrt32(floor(s / 2^30)), so that inv.m *
-// 2^-(inv.shift + 15) ~= 1/sqrt(s) ~= 1/d (relative error < 2^-15.19 from rsqrt32's exhaustively
-// measured bound, + 2^-29): detail::unit_fraction14_estimate q is the rounded quotient or one less,
+// 2^-(inv.shift + 15) ~= 1/sqrt(s) ~= 1/d (relative error < 2^-15.40 from rsqrt32's exhaustively
+// measured bound, + 2^-29; the figures below use the earlier 2^-15.19, which still
+// holds): detail::unit_fraction14_estimate q is the rounded quotient or one less,
 // and one exact test picks it: q + 1 iff n * 2^14 / d + 1/2 >= q + 1, i.e. rho = n * 2^15 - u d >= 0
 // with u = 2q + 1 (ties, rho = 0, go up as unit_fraction14_split's). rho in 32-bit words: with d =
 // D * 2^15 + d0 (d0 < 2^15), rho = 2^15 P - Q, P = n - u D, Q = u d0 (< 2^31); |rho| < 4d, so P is

@@ -215,7 +215,7 @@ struct segment_terms {
 
 // sqrt(x) for bounds, from math's rsqrt32: x * (1/sqrt(x)) with a 64-bit product, relative error
 // about 2^-15 (rsqrt32's 1 LSB of 16 bits); x shifted right by an even amount first to fit 32 bits.
-// Setup only (64-bit multiply). Cheap: one CLZ, a table read, a Newton step.
+// Setup only (64-bit multiply). Cheap: one CLZ, a table read, one product (rsqrt32's line).
 // The shift is the smallest even one that brings x below 2^32, found from the high word in 32 bits
 // (the same as stepping by 2 on the 64-bit value, which costs a Cortex-M0 a call per step).
 [[nodiscard]] inline std::uint64_t approx_sqrt64(std::uint64_t x) {

@@ -176,7 +176,7 @@ public:
     // a terminator, n = 1, saturation). Each term is at least its counterpart there:
     //  - nmin2 >= 3/4 (x = 1 - nmin2 <= 1/4, so 1/(1 - x) <= 1 + x + 2x^2): q_hi >= d2 * 2^32 / nmin2 >=
     //    whole_triangle_error's q; its w = approx_sqrt64(q) + 1 with approx_sqrt64(q) <= sqrt(q) (1 +
-    //    2^-15.19) (rsqrt32's exhaustive bound), so w^2 <= q + q / 2^14 + 2^17 + 8 for q < 2^32;
+    //    2^-15.19) (rsqrt32's exhaustive bound is 2^-15.40), so w^2 <= q + q / 2^14 + 2^17 + 8 for q < 2^32;
     //  - every light unlit at every vertex (no term there either) or lit with margin (no terminator:
     //    range(L).lo >= noise, exactly when lmin >= (noise + 1) * 16386), so W1 has no terminator;
     //    no n = 1 kink (shininess >= 2); no saturation: each channel's top, with N.L's and t^n's

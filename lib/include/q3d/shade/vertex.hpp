@@ -45,10 +45,10 @@ struct shade_transform {
 
 // The unit vector of (x, y, z) (any common scale, |c| < 2^62) in q2_14, by rsqrt32 (math/rsqrt.hpp):
 // the vector is scaled by a power of two so its largest |component| lies in [2^29, 2^30) (truncating:
-// relative 2^-29), the top 32 bits of its squared length go to rsqrt32 (relative error < 2^-15.19,
+// relative 2^-29), the top 32 bits of its squared length go to rsqrt32 (relative error < 2^-15.40,
 // the dropped low bits 2^-28), and each component c * m is rounded to nearest once. Error per
-// component against the exact unit vector: bound 0.94 LSB (0.44 from rsqrt32 plus the final 0.5),
-// measured 0.746 LSB (tests/geometry/test_vertex_normal.cpp, 10^6 seeded random vectors); never more
+// component against the exact unit vector: bound 0.88 LSB (0.38 from rsqrt32 plus the final 0.5),
+// measured 0.759 LSB (tests/geometry/test_vertex_normal.cpp, 10^6 seeded random vectors); never more
 // than 1 LSB from the correctly rounded value. 32-bit operations only after the scaling (wide.hpp's
 // sum_squares_hi30 and mul_round_shift_split: twelve 16x16 MULS, one CLZ, no 64-bit product, shift
 // or division; the same results as the 64-bit form, tests/geometry/test_vertex_normal.cpp).
