@@ -4,7 +4,7 @@
 //   bench_shade --benchmark_filter=span              one 240-pixel span per kernel (per-pixel cost)
 // Frames use the standard scene of host_sim/render/scene_setup.hpp (one directional + one point light,
 // shininess 32, viewer at infinity; dirframe/: the directional light only; localframe/: that light
-// with a local viewer) through the same
+// with a local viewer; fillframe/: that light and the two fill lights, directional) through the same
 // draw_mode() that render() and tradeoff use.
 // For figures that do not depend on the machine's load, count instructions with callgrind:
 //   valgrind --tool=callgrind bench_shade --benchmark_filter='frame/teapot/gouraud' --benchmark_min_time=0.01s
@@ -152,8 +152,11 @@ const bool registered = [] {
     dir_only.point_light = false;
     scene_params local = dir_only;
     local.local_viewer = true;
+    // fillframe/: three directional lights (adaptive's 3x3 diffuse form, linear_diffuse.hpp).
+    scene_params fill = dir_only;
+    fill.fill_lights = max_fill_lights;
     for (const auto& [family, sp] : {std::pair{"frame/", scene_params{}}, std::pair{"dirframe/", dir_only},
-                                     std::pair{"localframe/", local}})
+                                     std::pair{"localframe/", local}, std::pair{"fillframe/", fill}})
         for (const char* scene : {"sphere", "torus", "teapot", "bunny"})
             for (const bench_mode& m : modes()) {
                 auto* b = benchmark::RegisterBenchmark((std::string(family) + scene + "/" + m.name).c_str(),

@@ -4,6 +4,7 @@
 #include "mesh_io/closed.hpp"
 #include "mesh_io/load.hpp"
 #include "render/blank.hpp"
+#include "render/scene_setup.hpp"
 #include "scenes/scenes.hpp"
 
 namespace q3d::sim {
@@ -32,6 +33,10 @@ void add_render_options(arg_parser& p, render_request& r, bool with_view) {
     p.uint_option("--seed", "N", "random seed (the fan scene's spokes)", &r.seed);
     p.flag("--reference", "render with the double-precision reference instead of lib/", &r.reference);
     p.flag("--local-viewer", "light with the viewer at the eye (V per point) instead of at infinity", &r.local_viewer);
+    p.int_option("--fill-lights", "N",
+                 "add N directional fill lights to the key light (a cool one from the right, a warm one from below)",
+                 &r.fill_lights, 0, max_fill_lights);
+    p.flag("--no-point-light", "drop the scenes' point light (directional lights only)", &r.no_point_light);
 }
 
 void add_camera_options(arg_parser& p, render_request& r) {
@@ -89,6 +94,8 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
     o.seed = r.seed;
     o.reference = r.reference;
     o.local_viewer = r.local_viewer;
+    o.fill_lights = r.fill_lights;
+    o.point_light = !r.no_point_light;
     return o;
 }
 

@@ -27,6 +27,8 @@ struct render_request {
     std::uint32_t seed = 1;
     bool reference = false;
     bool local_viewer = false;
+    int fill_lights = 0;
+    bool no_point_light = false;
 };
 
 // The largest image side accepted (the rasterizer's viewport limit is the library's business; this only

@@ -53,6 +53,7 @@ scene_params scene_params_of(const render_options& o) {
     p.shininess = o.shininess;
     p.point_light = o.point_light;
     p.local_viewer = o.local_viewer;
+    p.fill_lights = o.fill_lights;
     p.cull_back = o.cull_back;
     p.two_sided = o.two_sided;
     p.turn_axis = o.turn_axis;

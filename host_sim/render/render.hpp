@@ -32,6 +32,7 @@ struct render_options {
     int shininess = 32;
     bool point_light = true;    // one directional light plus (when true) one point light
     bool local_viewer = false;  // a viewer at the eye (V per point) instead of at infinity
+    int fill_lights = 0;        // 0..max_fill_lights more directional lights (scene_setup.hpp)
 };
 
 // Render `mesh` with the scene setup (camera fitted to the unit-size mesh, lights, material) into `out`

@@ -10,6 +10,11 @@ namespace q3d::sim {
 namespace {
 q16_16 q(int num, int den) { return q16_16::ratio(num, den); }
 
+struct light_fill {
+    vec3_16 vector;
+    rgb8 color;
+};
+
 // The built-in scenes' camera (today's framing: their goldens depend on it).
 bool fixed_camera(const q3d::mesh& m, const scene_params& p, mat4& model, mat4& view, mat4& proj, std::string& err) {
     const vec3_16 eye{q(0, 1), q(0, 1), q(31, 10)}, target{q(0, 1), q(0, 1), q(0, 1)}, up{q(0, 1), q(1, 1), q(0, 1)};
@@ -36,6 +41,10 @@ bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s
         err = "bad frame size";
         return false;
     }
+    if (p.fill_lights < 0 || p.fill_lights > max_fill_lights) {
+        err = "fill lights must be 0.." + std::to_string(max_fill_lights);
+        return false;
+    }
     q16_16 light_z = q(-8, 5);  // view space: 1.5 units in front of the model centre
     if (p.camera.framed) {
         framed_view fv;  // lib/'s fit: reads the q2_14 positions only, so units do not matter
@@ -53,6 +62,16 @@ bool make_scene_setup(const host_mesh& hm, const scene_params& p, scene_setup& s
     dir.vector = {q(-1, 1), q(1, 1), q(1, 1)};
     dir.color = {210, 210, 200};
     s.lights.add(dir);
+    // Fill lights, dimmer: a cool one from the right and a warm bounce from below.
+    const light_fill fills[max_fill_lights] = {{{q(1, 1), q(1, 4), q(1, 1)}, {70, 80, 110}},
+                                               {{q(-1, 4), q(-1, 1), q(3, 4)}, {60, 50, 40}}};
+    for (int i = 0; i < p.fill_lights && i < max_fill_lights; ++i) {
+        shade::light f{};
+        f.kind = shade::light_kind::directional;
+        f.vector = fills[i].vector;
+        f.color = fills[i].color;
+        s.lights.add(f);
+    }
     if (p.point_light) {
         shade::light pt{};
         pt.kind = shade::light_kind::point;

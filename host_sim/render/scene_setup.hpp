@@ -43,6 +43,10 @@ struct scene_setup {
 // The specular table has shade::recommended_specular_bits(shininess) bits (4 KB at n <= 40, 8 KB at
 // n <= 160, up to 64 KB at n = 1024; see q3d/shade/specular.hpp).
 
+// The fill lights a scene may add to its key light (directional, from the front half): with them a
+// triangle can be lit by several directional lights at once (adaptive's 3x3 diffuse form).
+inline constexpr int max_fill_lights = 2;
+
 struct scene_params {
     int width = 240, height = 240;
     std::uint16_t turn = 0;
@@ -51,6 +55,7 @@ struct scene_params {
     bool cull_back = true;
     bool two_sided = false;  // light the back of a face as its front (feature_two_sided)
     bool local_viewer = false;
+    int fill_lights = 0;     // 0..max_fill_lights more directional lights (scene_setup.cpp)
     int turn_axis = 1;       // 0, 1, 2: the model turns about x, y, z
     camera_params camera;
 };

@@ -5,10 +5,11 @@
 #   q3d_shade_adaptive   the error bound: choose_k and the measured error of the k it picks
 #   q3d_shade_adaptive_arith  the bound's integer helpers (sat_mul, approx_sqrt64, ...) against references
 #   q3d_shade_adaptive_whole  level (a)'s quick tests against the full bound they stand in for
+#   q3d_shade_linear_diffuse  the 3x3 diffuse form of several directional lights against the per-light form
 #   q3d_shade_scenes     the issue's targets on sphere, torus, teapot, bunny vs the double reference
 #   q3d_shade_scene_slack the level (a) bound's slack per triangle of those scenes (issue 10)
 # Random sweeps print their seed; Q3D_SEED=N replays one.
-foreach(what lighting kernels adaptive adaptive_arith adaptive_whole)
+foreach(what lighting kernels adaptive adaptive_arith adaptive_whole linear_diffuse)
   q3d_test(q3d_shade_${what} test_${what}.cpp)
   q3d_warnings(q3d_shade_${what})
 endforeach()

@@ -79,7 +79,16 @@ struct random_span {
     clip_vertex<6> v[3]{};
     span<6> s{};
     int len = 0;
+    double ta = 0, tb = 0;  // where the span starts and ends on edges 0-2 and 1-2
 };
+
+// The span's varyings c from the vertices' (as make_random_span sets them).
+void span_varying(random_span& r, int c) {
+    const double a = r.v[0].v[c] + (r.v[2].v[c] - r.v[0].v[c]) * r.ta;
+    const double b = r.v[1].v[c] + (r.v[2].v[c] - r.v[1].v[c]) * r.tb;
+    r.s.v[c] = static_cast<std::int32_t>(std::lround(a * 65536));
+    r.s.dv[c] = static_cast<std::int32_t>(std::lround((b - a) * 65536 / (r.len - 1)));
+}
 
 template <class Rng>
 random_span make_random_span(Rng& rng, double spread, double tilt, double size, int min_len, int len_range) {
@@ -94,15 +103,11 @@ random_span make_random_span(Rng& rng, double spread, double tilt, double size, 
         const double p[3] = {g(rng) * size, g(rng) * size, -3.0 + g(rng) * size};
         for (int c = 0; c < 3; ++c) r.v[j].v[3 + c] = static_cast<std::int32_t>(std::lround(p[c] * 4096));
     }
-    const double ta = u(rng), tb = u(rng);
+    r.ta = u(rng);
+    r.tb = u(rng);
     r.len = min_len + static_cast<int>(u(rng) * len_range);
     r.s.x1 = r.len;
-    for (int c = 0; c < 6; ++c) {
-        const double a = r.v[0].v[c] + (r.v[2].v[c] - r.v[0].v[c]) * ta;
-        const double b = r.v[1].v[c] + (r.v[2].v[c] - r.v[1].v[c]) * tb;
-        r.s.v[c] = static_cast<std::int32_t>(std::lround(a * 65536));
-        r.s.dv[c] = static_cast<std::int32_t>(std::lround((b - a) * 65536 / (r.len - 1)));
-    }
+    for (int c = 0; c < 6; ++c) span_varying(r, c);
     return r;
 }
 
@@ -113,6 +118,7 @@ struct span_check {
     int k = 0;
     std::uint32_t length = 1;
     bool frozen = false;  // lit with one L and H (point lights, a local viewer)
+    bool linear = false;  // the diffuse sum as one 3x3 product (linear_diffuse.hpp)
 };
 
 template <unsigned Features>
@@ -128,7 +134,8 @@ span_check check_span(const random_span& r, const lighting<4>& lt, const specula
         const rgb888 a = ta.px[std::size_t(x)], b = tp.px[std::size_t(x)];
         err = std::max({err, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
     }
-    return {err - (static_cast<int>(budget / 256) + 1), ad.k(), ad.segment_length(), ad.frozen_triangle()};
+    return {err - (static_cast<int>(budget / 256) + 1), ad.k(), ad.segment_length(), ad.frozen_triangle(),
+            ad.linear_triangle()};
 }
 
 // Random triangles x spans x 3 budgets: the adaptive kernel (whatever path it takes: exact, one
@@ -274,6 +281,67 @@ TEST(ShadeAdaptive, BoundHoldsForAnyShininessLightAndSaturation) {
     EXPECT_GT(interpolated, trials / 10);  // the bound is not so loose that the test only sees exact spans
     EXPECT_GT(frozen, trials / 20);        // nor the freeze's error so loose that no triangle is frozen
     EXPECT_GT(frozen_segments, 0);
+}
+
+// Two or three directional lights (viewer at infinity), any shininess and colours: triangles that
+// every light lights all over take the 3x3 diffuse form (linear_diffuse.hpp) at levels (b) and (c),
+// with its error taken from the budget. Adaptive within budget + 1 LSB of phong; one-sided and
+// two-sided (every normal flipped where the triangle faces away).
+// Directional lights: varyings 3..5 are the exact vertex lighting (as adaptive_vertex gives it), not
+// positions.
+template <unsigned Fs>
+void with_vertex_lighting(random_span& r, const random_scene& sc) {
+    for (int j = 0; j < 3; ++j) {
+        const vec3_n n = shade_test::n14(r.v[j].v[0], r.v[j].v[1], r.v[j].v[2]);
+        const std::int32_t p[3] = {0, 0, 0};
+        const rgb_intensity I = light_at<Fs>(sc.lt, sc.spec, n, p);
+        r.v[j].v[3] = static_cast<std::int32_t>((I.r + 256u) >> 9);
+        r.v[j].v[4] = static_cast<std::int32_t>((I.g + 256u) >> 9);
+        r.v[j].v[5] = static_cast<std::int32_t>((I.b + 256u) >> 9);
+    }
+    for (int c = 3; c < 6; ++c) span_varying(r, c);
+}
+
+template <unsigned Fs>
+void linear_sweep(const char* name) {
+    std::mt19937 rng(shade_test::seed(name));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int worst = -99, trials = 0, linear = 0, linear_segments = 0;
+    for (int n : {1, 4, 16, 32, 128, 1024}) {
+        for (int scene_i = 0; scene_i < 60; ++scene_i) {
+            random_scene sc;
+            make_random_scene(rng, n, false, sc, false);
+            if (sc.lt.dir_count < 2) continue;
+            for (int t = 0; t < 8; ++t) {
+                random_span rs = make_random_span(rng, 0.5 * u(rng) * u(rng), 0.6, 0.02 + 0.3 * u(rng),
+                                                  t % 2 == 0 ? 3 : 8, t % 2 == 0 ? 22 : 200);
+                if ((Fs & feature_two_sided) != 0 && scene_i % 2 == 1) {  // seen from its back: every normal away
+                    for (auto& v : rs.v)
+                        for (int c = 0; c < 3; ++c) v.v[c] = -v.v[c];
+                    for (int c = 0; c < 3; ++c) span_varying(rs, c);
+                }
+                with_vertex_lighting<Fs>(rs, sc);
+                for (std::uint32_t budget : {128u, 256u, 1024u, 4096u}) {
+                    const span_check r = check_span<Fs>(rs, sc.lt, sc.spec, budget);
+                    worst = std::max(worst, r.excess);
+                    ++trials;
+                    linear += r.linear;
+                    linear_segments += r.linear && r.length >= 2;
+                    EXPECT_LE(r.excess, 0) << "n " << n << " scene " << scene_i << " trial " << t << " budget " << budget
+                                           << " linear " << r.linear << " length " << r.length;
+                }
+            }
+        }
+    }
+    std::printf("%s: %d spans (%d linear, %d of them interpolated), worst (error - allowed) = %d LSB\n", name, trials,
+                linear, linear_segments, worst);
+    EXPECT_GT(linear, trials / 10);  // the lit test is not so strict that the form is never used
+    EXPECT_GT(linear_segments, 0);
+}
+
+TEST(ShadeAdaptive, LinearDiffuseKeepsTheBudget) { linear_sweep<feature_specular>("LinearDiffuseKeepsTheBudget"); }
+TEST(ShadeAdaptive, LinearDiffuseKeepsTheBudgetTwoSided) {
+    linear_sweep<feature_specular | feature_two_sided>("LinearDiffuseKeepsTheBudgetTwoSided");
 }
 
 // Level (a), the whole triangle interpolated from the exact vertex lighting: random triangles

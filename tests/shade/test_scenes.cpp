@@ -196,18 +196,19 @@ TEST(ShadeScenes, PointLightInsideTheMesh) {
 
 // Issue 10's accuracy targets on the standard scenes with one directional light, n = 32 (and with
 // the standard point light as well, and with a local viewer instead: the frozen triangles of
-// adaptive_freeze.hpp), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB of the
+// adaptive_freeze.hpp; and with the two fill lights: the 3x3 diffuse form), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB of the
 // reference, adaptive 4 LSB within 5 (the bound: budget + 1 against phong, phong <= 1).
 TEST(ShadeScenes, AdaptiveTargetsAgainstTheReference) {
     for (const char* name : {"sphere", "torus", "teapot", "bunny"}) {
         const host_mesh m = scene_mesh(name);
-        for (const char* lights : {"dir      ", "dir+point", "dir local"})
+        for (const char* lights : {"dir      ", "dir+point", "dir local", "dir+fills"})
             for (const auto& [w, h] : {std::pair{240, 240}, std::pair{320, 240}, std::pair{480, 320}}) {
-                const bool point = lights[3] == '+', local = lights[4] == 'l';
+                const bool point = lights[4] == 'p', local = lights[4] == 'l', fills = lights[4] == 'f';
                 render_options o;
                 o.shininess = 32;
                 o.point_light = point;
                 o.local_viewer = local;
+                o.fill_lights = fills ? max_fill_lights : 0;  // three directional lights: the 3x3 diffuse form
                 o.width = w;
                 o.height = h;
                 o.reference = true;

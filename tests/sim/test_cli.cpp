@@ -85,6 +85,7 @@ TEST(SimCli, UsageErrorsExitTwoNamingTheOption) {
         {"render --cull front", "--cull"},
         {"render --view wireframe", "--view"},
         {"render --seed banana", "--seed"},
+        {"render --fill-lights 3", "--fill-lights: expected an integer in 0..2"},
         {"render -o", "-o needs a value"},
         {"render --scene cube --mesh x.obj", "--scene and --mesh exclude each other"},
         {"diff only-one.png", "missing B.png"},
@@ -189,6 +190,10 @@ TEST(SimCli, RenderWritesPngs) {
     EXPECT_EQ(q.code, 0) << q.err;
     EXPECT_TRUE(q.out.empty());
     EXPECT_TRUE(exists(scratch() + "/torus.png"));
+    // Three directional lights, no point light: the adaptive kernel's 3x3 diffuse form.
+    const result f = run("render --scene sphere --size 64x64 --fill-lights 2 --no-point-light -o fill.png --quiet");
+    EXPECT_EQ(f.code, 0) << f.err;
+    EXPECT_TRUE(exists(scratch() + "/fill.png"));
 }
 
 TEST(SimCli, OverdrawViewCountsFragments) {

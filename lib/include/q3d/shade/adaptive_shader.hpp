@@ -11,6 +11,9 @@
 // With point lights or a local viewer, (b) and (c) may run frozen: L, V and H taken once per
 // triangle where their error fits the budget (adaptive_freeze.hpp), the directional lights' fast
 // evaluation per pixel, and the segments bounded with what the freeze leaves of the budget.
+// With two or more directional lights (viewer at infinity), (b) and (c) run linear on a triangle that
+// every light lights all over: the diffuse sum as one 3x3 product (linear_diffuse.hpp), the segments
+// bounded with what its error leaves of the budget.
 // The hooks, all in this one type:
 //   clip_triangle(v)         the pipeline's triangle hook (before clipping; triangle_hook() wraps it):
 //                            records the vertices, so level (a) is used only on fan triangles whose
@@ -42,6 +45,7 @@
 #include "q3d/shade/adaptive_whole.hpp"
 #include "q3d/shade/combined.hpp"
 #include "q3d/shade/gouraud.hpp"
+#include "q3d/shade/linear_diffuse.hpp"
 #include "q3d/shade/vertex.hpp"
 
 namespace q3d::shade {
@@ -100,6 +104,13 @@ inline constexpr int default_segment_min_interior = Q3D_ADAPTIVE_SEGMENT_MIN_INT
 #endif
 inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
 
+// Q3D_ADAPTIVE_LINEAR_DIFFUSE=0 builds the adaptive kernel without the 3x3 diffuse form of several
+// directional lights (its second combined kernel: code, and RAM in the shader object; docs/shading.md
+// measures what it saves with and without).
+#ifndef Q3D_ADAPTIVE_LINEAR_DIFFUSE
+#define Q3D_ADAPTIVE_LINEAR_DIFFUSE 1
+#endif
+
 template <class Target, class Depth, unsigned Features, int MaxLights = default_max_lights>
 class adaptive_shader {
     static constexpr int nv_smooth = smooth_varyings<Features>;
@@ -110,6 +121,12 @@ class adaptive_shader {
     static constexpr bool can_freeze =
         needs_position(Features) && !(two_sided && (Features & feature_local_viewer) != 0);
     static constexpr unsigned frozen_features = frozen_features_of(Features);
+    // Two or more directional lights and nothing else: a triangle lit all over by every light may take
+    // the diffuse sum as one 3x3 product (linear_diffuse.hpp). MaxLights 1 carries no such kernel,
+    // nor does a build with Q3D_ADAPTIVE_LINEAR_DIFFUSE=0.
+    static constexpr bool can_linear =
+        Q3D_ADAPTIVE_LINEAR_DIFFUSE != 0 && !needs_position(Features) && MaxLights >= 2;
+    enum class path : std::uint8_t { exact, frozen, linear };  // which kernel draws levels (b) and (c)
 
 public:
     static constexpr bool uses_depth = has_depth<Depth>;  // no depth plane without a depth buffer
@@ -118,7 +135,8 @@ public:
     // budget_q8: LSB << 8; k_max: the longest segments allowed (0..max_segment_k).
     adaptive_shader(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
                     std::uint32_t budget_q8, int k_max = 6)
-        : kernel_(t, d, lt, spec, 0), gouraud_(t, d), frozen_(t, d, lt, spec), lt_(&lt), spec_(&spec), budget_(budget_q8),
+        : kernel_(t, d, lt, spec, 0), gouraud_(t, d), frozen_(t, d, lt, spec), linear_(t, d, lt, spec, budget_q8),
+          lt_(&lt), spec_(&spec), budget_(budget_q8),
           k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
         // The specular curvature weight of add_light_weights (directional lights, viewer at infinity)
         // at t = i / 64, not rounded up (1.15; it grows with t, so entry floor(64 t) bounds it from
@@ -160,6 +178,7 @@ public:
         pending_ = true;
         whole_ = false;
         if constexpr (can_freeze) frozen_.on = false;
+        if constexpr (can_linear) linear_.on = false;
         if constexpr (two_sided) {
             // The bounds are for one lighting function over the triangle: the front's, or with every
             // normal flipped the back's (the same bounds of the negated normals); where the flip may
@@ -185,6 +204,7 @@ public:
             }
         }
         if constexpr (can_freeze) frozen_.on = budget_ != 0 && !too_small_to_freeze(a, b, c) && freeze();
+        if constexpr (can_linear) linear_.on = !whole_ && linear_.possible && lit_everywhere(*lt_, tri_.n);
         if (!whole_ && too_small_for_segments(a, b, c)) {
             set_length(1);  // level (c) without the segment bound
             pending_ = false;
@@ -213,7 +233,13 @@ public:
                 return;
             }
         }
-        draw_segments<false>(kernel_, slice<nv_smooth>(s, 0));
+        if constexpr (can_linear) {
+            if (linear_.on) {
+                draw_linear(s);
+                return;
+            }
+        }
+        draw_segments<path::exact>(kernel_, slice<nv_smooth>(s, 0));
     }
     // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings this triangle's spans read,
     // the vertex lighting at level (a), the normal alone when frozen, else the normal (and position):
@@ -226,6 +252,11 @@ public:
         if constexpr (can_freeze) return frozen_.on;
         else return false;
     }
+    // Whether the current triangle's diffuse sum is the 3x3 product (linear_diffuse.hpp).
+    [[nodiscard]] bool linear_triangle() const {
+        if constexpr (can_linear) return linear_.on;
+        else return false;
+    }
     // The level of the current triangle: whether it is interpolated whole (level (a)).
     [[nodiscard]] bool whole_triangle() const { return whole_; }
     // The k of the triangle's power-of-two segments (floor(log2 L_max)); 0: exact lighting.
@@ -234,21 +265,23 @@ public:
     [[nodiscard]] std::uint32_t segment_length() const { return length_; }
 
 private:
-    // Levels (b) and (c) of a span with kernel `kern`: the exact one, or the frozen one with the
-    // frozen lighting and what the freeze left of the budget. Forced inline, so that the exact path
-    // compiles as it did with one kernel; the lighting and budget are read only where the segment
-    // length is computed (read per span, they cost a directional bunny frame 0.1 M, x86-64 callgrind).
-    template <bool Frozen, class Kernel, int M>
+    // Levels (b) and (c) of a span with kernel `kern`: the exact one; the frozen one with the frozen
+    // lighting and what the freeze left of the budget; or the linear one with what its error left.
+    // Forced inline, so that the exact path compiles as it did with one kernel; the lighting and
+    // budget are read only where the segment length is computed (read per span, they cost a
+    // directional bunny frame 0.1 M, x86-64 callgrind). The bounds are those of the exact lighting
+    // (F: the features without feature_linear_diffuse).
+    template <path P, class Kernel, int M>
     [[gnu::always_inline]] void draw_segments(Kernel& kern, const span<M>& sm) {
-        constexpr unsigned F = Frozen ? frozen_features : Features;
+        constexpr unsigned F = P == path::frozen ? frozen_features : Features;
         const int n = sm.x1 - sm.x0;
         if (n <= 2) {  // both pixels would be segment ends: the exact path, without segment set-up
             draw_exact<F>(kern, sm);
             return;
         }
         if (pending_) {
-            const lighting<MaxLights>& lt = lighting_of<Frozen>();
-            set_length(cannot_pay<F>(sm, lt, budget_of<Frozen>()) ? 1u : pick_length<F>(sm, lt, budget_of<Frozen>()));
+            const lighting<MaxLights>& lt = lighting_of<P>();
+            set_length(cannot_pay<F>(sm, lt, budget_of<P>()) ? 1u : pick_length<F>(sm, lt, budget_of<P>()));
             pending_ = false;
         }
         if (length_ < 2) {  // L_max < 2: the exact path (level (c))
@@ -274,16 +307,23 @@ private:
     // register allocation (teapot, point light, 4 LSB: 15.77 M inlined, 15.71 M; x86-64 callgrind).
     template <int NV>
     [[gnu::noinline]] void draw_frozen(const span<NV>& s) {
-        draw_segments<true>(frozen_.kernel, slice<3>(s, 0));
+        draw_segments<path::frozen>(frozen_.kernel, slice<3>(s, 0));
     }
-    template <bool Frozen>
+    // A linear triangle's span, out of line as draw_frozen is, so that the exact path's code stays as
+    // it was (inlined, it was not measured).
+    template <int NV>
+    [[gnu::noinline]] void draw_linear(const span<NV>& s) {
+        draw_segments<path::linear>(linear_.kernel, slice<3>(s, 0));
+    }
+    template <path P>
     [[nodiscard]] const lighting<MaxLights>& lighting_of() const {
-        if constexpr (Frozen) return frozen_.lights.lt;
+        if constexpr (P == path::frozen) return frozen_.lights.lt;
         else return *lt_;
     }
-    template <bool Frozen>
+    template <path P>
     [[nodiscard]] std::uint32_t budget_of() const {
-        if constexpr (Frozen) return frozen_.budget;
+        if constexpr (P == path::frozen) return frozen_.budget;
+        else if constexpr (P == path::linear) return linear_.budget;
         else return budget_;
     }
     // Freezes the current triangle's lights where their error fits the budget (adaptive_freeze.hpp).
@@ -490,9 +530,28 @@ private:
     struct no_frozen_part {
         no_frozen_part(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
     };
+    // The linear triangles' kernel (linear_diffuse.hpp); nothing with point lights, a local viewer or
+    // MaxLights 1.
+    struct linear_part {
+        combined_shader<Target, Depth, Features | feature_linear_diffuse, MaxLights> kernel;
+        std::uint32_t budget = 0;  // what the 3x3 form's error leaves of the budget
+        bool possible = false;     // this draw: 2+ lights, the form fits 32 bits, the budget exceeds its error
+        bool on = false;           // the current triangle is linear
+        linear_part(Target& t, Depth* d, const lighting<MaxLights>& lt, const specular_table& spec,
+                    std::uint32_t budget_q8)
+            : kernel(t, d, lt, spec, 0) {
+            const std::uint32_t e = linear_diffuse_error_q8(lt);
+            possible = lt.dir_count >= 2 && linear_diffuse_fits(lt) && budget_q8 > e;
+            budget = possible ? budget_q8 - e : 0u;
+        }
+    };
+    struct no_linear_part {
+        no_linear_part(Target&, Depth*, const lighting<MaxLights>&, const specular_table&, std::uint32_t) {}
+    };
     kernel kernel_;
     gouraud_shader<Target, Depth> gouraud_;
     std::conditional_t<can_freeze, frozen_part, no_frozen_part> frozen_;
+    std::conditional_t<can_linear, linear_part, no_linear_part> linear_;
     const lighting<MaxLights>* lt_;
     const specular_table* spec_;
     std::uint32_t budget_;

@@ -74,6 +74,10 @@ inline constexpr unsigned all_features = 7u;
 // in all_features (the lighting-model bits with_features dispatches): a caller adds it to F itself.
 // Off, it costs nothing; on, one dot product and a select per evaluated point.
 inline constexpr unsigned feature_two_sided = 8u;
+// Not a scene's feature: the adaptive kernel adds it to F for its triangles that every directional
+// light lights all over, whose exact evaluations then take the diffuse sum as one 3x3 product
+// (linear_diffuse.hpp).
+inline constexpr unsigned feature_linear_diffuse = 16u;
 
 // Whether kernels of these features need the view-space position as a varying.
 [[nodiscard]] constexpr bool needs_position(unsigned features) {

@@ -11,6 +11,7 @@
 
 #include "q3d/shade/evaluate.hpp"
 #include "q3d/shade/intensity.hpp"
+#include "q3d/shade/linear_diffuse.hpp"
 #include "q3d/shade/vertex.hpp"
 #include "q3d/shade/writer.hpp"
 
@@ -41,16 +42,21 @@ template <unsigned Features, int MaxLights, int NV>
 // copies the lighting when the kernel is constructed (draw.hpp does so per draw): a kernel object
 // kept across a change of its lighting must be constructed again.
 // Only the state its path reads: the pixel_lighting copy on the fast path, the two pointers otherwise.
+// With feature_linear_diffuse the fast path's diffuse sum is the 3x3 product (linear_diffuse.hpp):
+// within linear_diffuse_error_q8 of light_varyings, for normals where every light is lit.
 template <unsigned Features, int MaxLights>
 class exact_light {
     static constexpr bool fast = !needs_position(Features);
+    static constexpr bool linear = fast && (Features & feature_linear_diffuse) != 0;
     struct source {
         const lighting<MaxLights>* lt;
         const specular_table* spec;
     };
-    using state = std::conditional_t<fast, pixel_lighting<MaxLights>, source>;
+    using state = std::conditional_t<linear, linear_lighting<MaxLights>,
+                                     std::conditional_t<fast, pixel_lighting<MaxLights>, source>>;
     static constexpr state state_of(const lighting<MaxLights>& lt, const specular_table& spec, std::uint32_t bias) {
-        if constexpr (fast) return pixel_lighting_of(lt, spec, bias);
+        if constexpr (linear) return linear_lighting_of(lt, spec, bias);
+        else if constexpr (fast) return pixel_lighting_of(lt, spec, bias);
         else return source{&lt, &spec};
     }
 
@@ -60,7 +66,8 @@ public:
     // The unsaturated sum start + terms (start = ambient + bias) at varyings vv.
     template <int NV>
     [[nodiscard]] Q3D_SHADE_HOT rgb_intensity sum(const std::uint32_t* vv) const {
-        if constexpr (fast) return light_sum_px<Features>(s_, normal_of_varyings(vv));
+        if constexpr (linear) return light_sum_linear<Features>(s_, normal_of_varyings(vv));
+        else if constexpr (fast) return light_sum_px<Features>(s_, normal_of_varyings(vv));
         else return at<NV>(vv);  // light_varyings' saturated value: bias 0 only (combined_shader)
     }
     // light_varyings' value: the sum saturated (bias 0).
