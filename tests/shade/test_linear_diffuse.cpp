@@ -28,12 +28,19 @@ bool all_lit(const lighting<M>& lt, q3d::detail::unit_i32 n) {
     return true;
 }
 
-// The worst |linear - per light| over the channels at n, 2^-16 LSB.
+// |linear - per light| per channel at n over that channel's bound (linear_diffuse_error16): the
+// worst ratio; > 1 fails.
 template <unsigned Fs, int M>
-std::uint32_t deviation(const linear_lighting<M>& ll, const pixel_lighting<M>& pl, q3d::detail::unit_i32 n) {
+double deviation(const lighting<M>& lt, const linear_lighting<M>& ll, const pixel_lighting<M>& pl,
+                 q3d::detail::unit_i32 n) {
     const rgb_intensity a = light_sum_linear<Fs>(ll, n), b = light_sum_px<Fs>(pl, n);
-    auto d = [](std::uint32_t x, std::uint32_t y) { return x > y ? x - y : y - x; };
-    return std::max({d(a.r, b.r), d(a.g, b.g), d(a.b, b.b)});
+    const std::uint32_t la[3] = {a.r, a.g, a.b}, lb[3] = {b.r, b.g, b.b};
+    double worst = 0;
+    for (int c = 0; c < 3; ++c) {
+        const std::uint32_t d = la[c] > lb[c] ? la[c] - lb[c] : lb[c] - la[c];
+        worst = std::max(worst, double(d) / linear_diffuse_error16(lt, c));
+    }
+    return worst;
 }
 
 q3d::detail::unit_i32 random_unit(std::mt19937& rng) {
@@ -57,14 +64,13 @@ TEST(LinearDiffuse, WithinItsBoundWhereEveryLightIsLit) {
         ASSERT_TRUE(linear_diffuse_fits(sc.lt));
         const linear_lighting<4> ll = linear_lighting_of(sc.lt, sc.spec, 0);
         const pixel_lighting<4> pl = pixel_lighting_of(sc.lt, sc.spec, 0);
-        const std::uint32_t bound = linear_diffuse_error_q8(sc.lt) * 256;
         for (int t = 0; t < 2000; ++t) {
             const q3d::detail::unit_i32 n = random_unit(rng);
             if (!all_lit(sc.lt, n)) continue;
             ++points;
-            const std::uint32_t d = deviation<F>(ll, pl, n);
-            ASSERT_LE(d, bound) << "scene " << scenes << " n " << n.x << " " << n.y << " " << n.z;
-            worst_ratio = std::max(worst_ratio, double(d) / bound);
+            const double r = deviation<F>(sc.lt, ll, pl, n);
+            ASSERT_LE(r, 1.0) << "scene " << scenes << " n " << n.x << " " << n.y << " " << n.z;
+            worst_ratio = std::max(worst_ratio, r);
         }
     }
     std::printf("linear diffuse: %d scenes, %d lit normals, worst deviation / bound = %.3f\n", scenes, points,
@@ -72,13 +78,14 @@ TEST(LinearDiffuse, WithinItsBoundWhereEveryLightIsLit) {
     EXPECT_GT(points, 10000);
 }
 
-// The extremes: eight white lights at full colour (the sum of kd at the fit limit), normals along
-// each light (where the per-light form clamps d at 1.0) and grazing ones; the 3x3 form stays within
-// its bound, with no overflow (UBSan in CI).
+// The extremes: eight white lights at full colour (the sum of kd near the fit limit), pairwise less
+// than 90 degrees apart, so every light is lit along every other: normals along each light and next
+// to it, where the per-light form clamps d at 1.0, and random ones. The 3x3 form stays within its
+// bound per channel, with no overflow (UBSan in CI).
 TEST(LinearDiffuse, EightFullLightsAtTheLimit) {
     light_set<8> ls;
-    const double dirs[8][3] = {{0, 0, 1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 1},
-                               {0, -1, 1}, {1, 1, 2}, {-1, -1, 2}, {1, -1, 3}};
+    const double dirs[8][3] = {{0, 0, 1},  {1, 0, 3},   {-1, 0, 3}, {0, 1, 3},
+                               {0, -1, 3}, {1, 1, 4}, {-1, -1, 4}, {1, -1, 5}};
     for (const auto& d : dirs) {
         light l;
         l.vector = shade_test::v16(d[0], d[1], d[2]);
@@ -97,22 +104,97 @@ TEST(LinearDiffuse, EightFullLightsAtTheLimit) {
     ASSERT_EQ(prepare_specular(spec, storage.data(), storage.size(), 10, 1), status::ok);
     const linear_lighting<8> ll = linear_lighting_of(lt, spec, 0);
     const pixel_lighting<8> pl = pixel_lighting_of(lt, spec, 0);
-    const std::uint32_t bound = linear_diffuse_error_q8(lt) * 256;
-    std::uint32_t worst = 0;
+    double worst = 0;
+    int clamped = 0, lit = 0;  // normals where some light's d is clamped at 1.0; normals lit by all
+    auto check = [&](q3d::detail::unit_i32 n) {
+        if (!all_lit(lt, n)) return;
+        ++lit;
+        for (int i = 0; i < 8; ++i)
+            clamped += shade::detail::dot_i32(n, shade::detail::widen(lt.dir[i].l)) + 4096 >= (1 << 28) ? 1 : 0;
+        worst = std::max(worst, deviation<0u>(lt, ll, pl, n));
+    };
     for (int i = 0; i < 8; ++i) {
-        const q3d::detail::unit_i32 n = shade::detail::widen(lt.dir[i].l);
-        if (all_lit(lt, n)) worst = std::max(worst, deviation<0u>(ll, pl, n));
+        const vec3_n& l = lt.dir[i].l;
+        for (int dx = -2; dx <= 2; ++dx)
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dz = -2; dz <= 2; ++dz)
+                    check(shade::detail::widen(normalize_n(l.x.raw() + dx, l.y.raw() + dy, l.z.raw() + dz)));
     }
     std::mt19937 rng(shade_test::seed("LinearDiffuse.EightFullLightsAtTheLimit"));
-    for (int t = 0; t < 200000; ++t) {
-        const q3d::detail::unit_i32 n = random_unit(rng);
-        if (all_lit(lt, n)) worst = std::max(worst, deviation<0u>(ll, pl, n));
-    }
-    std::printf("eight full lights: worst deviation %u of %u (2^-16 LSB)\n", worst, bound);
-    EXPECT_LE(worst, bound);
-    // One more light's worth of kd no longer fits 32 bits: the kernel is not used.
-    lt.dir[0].kd[1] += (1u << 19) - lt.dir[0].kd[1];
+    for (int t = 0; t < 200000; ++t) check(random_unit(rng));
+    std::printf("eight full lights: %d lit normals (%d clamped d), worst deviation / bound = %.3f\n", lit, clamped,
+                worst);
+    EXPECT_LE(worst, 1.0);
+    EXPECT_GT(clamped, 0);  // the clamp term of the bound was exercised
+}
+
+// The fit limit itself: a kd sum of 2^19 - 2^10 on a channel fits, one more does not.
+TEST(LinearDiffuse, FitsUpToItsLimitExactly) {
+    lighting<8> lt;
+    lt.dir_count = 8;
+    for (int i = 0; i < 8; ++i)
+        for (int c = 0; c < 3; ++c) lt.dir[i].kd[c] = 65280;  // the largest 8.8 product: 522,240 in all
+    EXPECT_TRUE(linear_diffuse_fits(lt));
+    lt.dir[7].kd[2] += (1u << 19) - (1u << 10) - 8 * 65280u;  // exactly the limit on blue
+    EXPECT_TRUE(linear_diffuse_fits(lt));
+    lt.dir[7].kd[2] += 1;
     EXPECT_FALSE(linear_diffuse_fits(lt));
+}
+
+// lit_everywhere's margin through the real normalisation: vertex normals at N.L = 2^17 exactly, some
+// nearly opposite (their interpolation is short, where unit_of's rounding weighs most), and every
+// normal interpolated between two of them, with the planes' error (+-0.1 raw units) added: the
+// computed N.L of each (unit_of_i32, the kernels' normalisation) is positive.
+TEST(LinearDiffuse, TheLitMarginHoldsForShortNormals) {
+    std::mt19937 rng(shade_test::seed("LinearDiffuse.TheLitMarginHoldsForShortNormals"));
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int checked = 0;
+    std::int32_t worst = INT32_MAX;  // the smallest computed N.L, 2^28 units
+    for (int t = 0; t < 2000; ++t) {
+        // L along a random direction; two vertex normals with N.L = 2^17 and opposite tangents.
+        double l[3] = {g(rng), g(rng), g(rng)};
+        const double ll = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+        for (double& c : l) c /= ll;
+        double a[3] = {g(rng), g(rng), g(rng)};  // a tangent: a - (a.l) l, normalised
+        const double al = a[0] * l[0] + a[1] * l[1] + a[2] * l[2];
+        for (int c = 0; c < 3; ++c) a[c] -= al * l[c];
+        const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        const vec3_n lq = shade_test::n14(int(std::lround(l[0] * 16384)), int(std::lround(l[1] * 16384)),
+                                          int(std::lround(l[2] * 16384)));
+        const q3d::detail::unit_i32 lw = shade::detail::widen(lq);
+        const double s = 8.0 / 16384.0;  // sin of the angle above the terminator: N.L = 2^17 for |N| = 1
+        const double cs = std::sqrt(1 - s * s);
+        std::int32_t v[2][3];
+        for (int j = 0; j < 2; ++j)
+            for (int c = 0; c < 3; ++c)
+                v[j][c] = static_cast<std::int32_t>(std::lround((s * l[c] + (j == 0 ? cs : -cs) * a[c] / la) * 16384));
+        // Rounding may leave a vertex short of the margin: step it along L's largest component until
+        // its N.L with the rounded L reaches 2^17 (each step adds at least 16384 / sqrt(3)).
+        const std::int32_t lc[3] = {lw.x, lw.y, lw.z};
+        int big = 0;
+        for (int c = 1; c < 3; ++c) big = std::abs(lc[c]) > std::abs(lc[big]) ? c : big;
+        for (auto& vj : v)
+            while (lc[0] * vj[0] + lc[1] * vj[1] + lc[2] * vj[2] < (1 << 17)) vj[big] += lc[big] > 0 ? 1 : -1;
+        lighting<1> lt;
+        lt.dir_count = 1;
+        lt.dir[0].l = lq;
+        const std::int32_t tri[3][3] = {
+            {v[0][0], v[0][1], v[0][2]}, {v[1][0], v[1][1], v[1][2]}, {v[0][0], v[0][1], v[0][2]}};
+        ASSERT_TRUE(lit_everywhere(lt, tri));
+        for (int k = 0; k <= 64; ++k) {
+            const double w = k / 64.0;
+            std::int32_t n[3];
+            for (int c = 0; c < 3; ++c)
+                n[c] = static_cast<std::int32_t>(std::lround(((1 - w) * v[0][c] + w * v[1][c] + 0.1 * u(rng)) * 65536));
+            const q3d::detail::unit_i32 nn = shade::detail::unit_of_i32(n[0], n[1], n[2]);
+            const std::int32_t d = shade::detail::dot_i32(nn, lw);
+            worst = std::min(worst, d);
+            ++checked;
+            ASSERT_GT(d, 0) << "trial " << t << " w " << w;
+        }
+    }
+    std::printf("lit margin: %d short and long normals, smallest computed N.L %d (2^28 units)\n", checked, worst);
 }
 
 // lit_everywhere: every vertex normal at N.L >= 2^17 for every light, else not.

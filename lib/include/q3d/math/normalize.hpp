@@ -6,7 +6,7 @@
 //   vector c * 16384 / |c|, each component rounded to nearest; never outside [-16384, 16384]
 //   (rsqrt32's bound: see unit_component, no clamp needed).
 //   Error per component against the exact double result (tests/math, q3d_math_report): measured
-//   0.753 LSB (analytic bound 0.88: rsqrt32's 2^-15.40 relative plus the final rounding), so never
+//   0.754 LSB (analytic bound 0.88: rsqrt32's 2^-15.40 relative plus the final rounding), so never
 //   more than 1 LSB from the correctly rounded value. Short vectors keep their direction as long as
 //   any component is non-zero (the input integers define it exactly; (1, 0, 0) gives
 //   (16384, 0, 0)); the zero vector gives normal_default = (0, 0, 16384). No UB for any input.
@@ -39,11 +39,11 @@ struct unit_i32 {
 // (c, r) from a vector whose sum of squares S >= c^2 with r = rsqrt32(S). Rounding as
 // ((p >> (s - 1)) + 1) >> 1 = floor(p / 2^s) + the bit below the cut: p + 1 cannot overflow
 // (|p| <= 32767 * 65535 < 2^31 - 1 even for s = 1).
-// Range without a clamp: m * 2^-shift is within 0.755 LSB of m (relative 0.755 / 2^15 < 2^-15.40,
-// every uint32 S: rsqrt.hpp) of 1 / sqrt(S), and |c| <= sqrt(S), so |c * 2^14 * m * 2^-shift| <=
-// 16384 * (1 + 2^-15.40) < 16384.38, which rounds into [-16384, 16384]. The clamp the result used to
-// pass through never acted (tests/math: NormalizeN.ComponentNeedsNoClamp, every axis vector and a
-// seeded sweep against the clamped form).
+// Range without a clamp: m * 2^-shift is within 0.755 LSB of m (rsqrt32's asserted bound, measured
+// 0.754; relative 0.755 / 2^15 < 2^-15.40, every uint32 S: rsqrt.hpp) of 1 / sqrt(S), and
+// |c| <= sqrt(S), so |c * 2^14 * m * 2^-shift| <= 16384 * (1 + 2^-15.40) < 16384.38, which rounds
+// into [-16384, 16384]. The clamp the result used to pass through never acted (tests/math:
+// NormalizeN.ComponentNeedsNoClamp, every axis vector and a seeded sweep against the clamped form).
 [[nodiscard]] Q3D_MATH_HOT constexpr std::int32_t unit_component(std::int32_t c, scaled_u16 r) {
     const int s1 = r.shift - 15;                                // s - 1 = 0..16
     const std::int32_t p = c * static_cast<std::int32_t>(r.m);  // |p| < 2^31

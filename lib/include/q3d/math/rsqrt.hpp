@@ -3,14 +3,15 @@
 // rsqrt32(x): 1/sqrt(x) for any uint32 x as a scaled_u16 {m, shift}: 1/sqrt(x) ~= m * 2^-shift,
 //   m in [2^15, 2^16), shift in [15, 31].
 // Method: shift x left by an even amount 2j so that u = x * 4^j lies in [2^30, 2^32) (U = u / 2^30 in
-//   [1, 4)); split [1, 2) into 128 intervals and [2, 4) into 64 (the index is the 7 bits after the
-//   leading one); on each, 2^20 / sqrt(U) is approximated by its minimax line, one table word per
+//   [1, 4)); split [1, 2) into 128 intervals of width 1/128 and [2, 4) into 128 of width 1/64 (the
+//   index is the 7 bits after the leading one, plus 128 for U >= 2); on each, 2^20 / sqrt(U) is approximated by its minimax line, one table word per
 //   interval (rsqrt_lines), evaluated at U from the 16 bits below the index with one 16x12-bit
 //   product; the result is rounded to 16 bits (Q.16, then renormalised so m < 2^16). The line is what
 //   a Newton step from the interval's midpoint computes (y0 (3 - U y0^2) / 2 is linear in U once y0 is
 //   fixed), without the four products that form U y0^2.
 // Error |m - 2^shift / sqrt(x)|: at most 0.754 LSB of m over EVERY uint32 x (relative error
-//   < 2^-15.40): the line's 0.19, the table's roundings 0.06 and the final rounding 0.5. The
+//   < 2^-15.40). The parts: the line's 0.186, the roundings of A_i and B_i and the product's floor
+//   0.094, the final rounding 0.5 (0.78 in all; the worst input measures 0.754). The
 //   approximation is a function of (interval, 16-bit position) and the true value is monotone in the
 //   bits below them, so tests/math checks every pair at both ends of those bits (every uint32 in
 //   effect), and q3d_math_report --exhaustive32 measures every x. Even powers of two are exact.
@@ -52,7 +53,7 @@ extern const std::uint32_t rsqrt_lines[256];
     // t >> 16 - 128, plus 128 for U >= 2.
     const std::uint32_t t = u >> (7 + hi);
     const std::uint32_t w = rsqrt_lines[(t >> 16) + (hi << 7) - 128u];
-    // 2^20 / sqrt(U) on the line, in (2^19, 2^20]: B * r < 2^28.
+    // 2^20 / sqrt(U) on the line, in [2^19, 2^20]: B * r < 2^28.
     const std::uint32_t y = (w >> 12) - (((w & 0xFFFu) * (t & 0xFFFFu)) >> 16);
     std::uint32_t m = (y + 8u) >> 4;  // in [2^15, 2^16]
     const std::uint32_t carry = m >> 16;

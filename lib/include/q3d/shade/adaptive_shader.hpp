@@ -22,8 +22,9 @@
 //   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
 //                            level (a) decision (adaptive_whole.hpp's quick tests, ~500 operations on
 //                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell),
-//                            the freeze decision (point lights, a local viewer), and a reset of the
-//                            lazily computed segment length;
+//                            the freeze decision (point lights, a local viewer), the linear
+//                            decision (two or more directional lights: lit_everywhere, 9 products a
+//                            light), and a reset of the lazily computed segment length;
 //   varyings_used()          then: the varyings the level reads (no planes are set up for the rest);
 //   operator()(span)         per span of n pixels: (a) when chosen; else n <= 2 or L_max < 2: (c);
 //                            else (b), L_max computed at the triangle's first span of 3+ pixels from

@@ -109,8 +109,8 @@ template <int MaxLights>
     if (g.d2 >= (1 << 28)) return UINT64_MAX;
     const std::int32_t n2 = g.gmin - detail::enclosing_radius2(g.e2) - 1;
     if (n2 < (1 << 27)) return UINT64_MAX;
-    // 1 / k_R = sqrt(n2 / gmax) >= sqrt(n2) / (2^14 (1 + 2^-12)), and approx_sqrt64 is within
-    // 2^-15.19 (rsqrt32's 2^-15.40 and the product's rounding): q = 1 / k_R in 1.15 from below.
+    // 1 / k_R = sqrt(n2 / gmax) >= sqrt(n2) / (2^14 (1 + 2^-12)), and approx_sqrt64 is at most 2^-15.40
+    // above the root (rsqrt32's bound; its truncation only lowers it): q = 1 / k_R in 1.15 from below.
     const std::uint32_t root2 = 2 * std::uint32_t(approx_sqrt64(std::uint64_t(n2)));
     std::uint32_t q = root2 - (root2 >> 11) - 2;
     q = q > 32768 ? 32768 : q;

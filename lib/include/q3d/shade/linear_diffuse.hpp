@@ -8,15 +8,17 @@
 //
 // Formats: M''_cj = round(M_cj / 2^16) (kd 8.8 raws, L q2_14 raws), int32; the diffuse term of
 // channel c in 8.16 is max(0, (M''_c . N + 8) >> 4), N the q2_14 unit normal as int32. Overflow:
-// |M''_c| <= sum_i kd_ci / 4 + 1 and |N| <= 16384 (1 + 2^-13), so |M''_c . N| and every partial sum
-// (Cauchy-Schwarz) stay below 2^31 when sum_i kd_ci <= 2^19 - 2^10 for every channel
+// |M''_c| <= sum_i kd_ci |L_i| / 2^16 + 1 <= sum_i kd_ci (1 + 2^-13) / 4 + 1 (|L_i| <= 16384 + 1, the
+// rounded unit vector) and |N| <= 16384 (1 + 2^-13), so |M''_c . N| and every partial sum
+// (Cauchy-Schwarz) stay below 2^31 - 2^21 when sum_i kd_ci <= 2^19 - 2^10 for every channel
 // (linear_diffuse_fits; else the kernel is not used).
 // Error against the per-light form (light_sum_px), 2^-16 LSB units, per channel:
 //   per light: its d rounded to 1.15 (kd / 256), its truncating shift (1), and its clamp of d at
 //     32768 where N.L exceeds 1 by the roundings of N and L (< 2^-12: kd / 16);
 //   the matrix: its entries rounded (0.5 |N|_1 / 16 < 888) and the final shift (0.5).
-// linear_diffuse_error_q8 sums these, in 2^-8 LSB (the adaptive budget's units), rounded up. Measured
-// against it: tests/shade/test_linear_diffuse.cpp.
+// linear_diffuse_error16 sums these per channel (each division's floor + 1);
+// linear_diffuse_error_q8 is the largest channel's in 2^-8 LSB (the adaptive budget's units), rounded
+// up. Measured against both: tests/shade/test_linear_diffuse.cpp.
 #pragma once
 #include <cstdint>
 
@@ -59,25 +61,35 @@ template <int MaxLights>
     return r;
 }
 
-// The bound above, 2^-8 LSB, the largest over the channels, rounded up.
+// The bound above for channel c, 2^-16 LSB: per light kd / 256 + kd / 16 + 1, each division rounded
+// up (+ 2), and the matrix's 889.
+template <int MaxLights>
+[[nodiscard]] constexpr std::uint32_t linear_diffuse_error16(const lighting<MaxLights>& lt, int c) {
+    std::uint32_t e = 889;
+    for (int i = 0; i < lt.dir_count; ++i) e += lt.dir[i].kd[c] / 256 + lt.dir[i].kd[c] / 16 + 3;
+    return e;
+}
+
+// The largest channel's bound in 2^-8 LSB, rounded up.
 template <int MaxLights>
 [[nodiscard]] constexpr std::uint32_t linear_diffuse_error_q8(const lighting<MaxLights>& lt) {
     std::uint32_t worst = 0;
     for (int c = 0; c < 3; ++c) {
-        std::uint32_t e = 889;
-        for (int i = 0; i < lt.dir_count; ++i)
-            e += lt.dir[i].kd[c] / 256 + lt.dir[i].kd[c] / 16 + 2;  // + 2: the two divisions' floors
+        const std::uint32_t e = linear_diffuse_error16(lt, c);
         worst = e > worst ? e : worst;
     }
     return (worst + 255) / 256;
 }
 
 // Whether every directional light lights every covered pixel of the triangle whose rasterized vertex
-// normals (q2_14 raws) are n[0..2]: N.L >= 2^17 (2^-11 of 2^28) at each vertex. A pixel's normal is
-// a convex combination of those (plus the planes' error, < 0.2 raw units), so its N.L is too; the
-// rounding of unit_of and normalize_n turns it by at most 2^-12.6 rad, while its angle to the
-// terminator is at least 2^-11 (and at least 7.8 / |N| rad beyond the planes' 0.17 / |N|): the
-// computed N.L stays positive, the max(0, .) and the specular gate never act.
+// normals (q2_14 raws) are n[0..2]: N.L >= 2^17 (2^-11 of 2^28) at each vertex. A pixel's
+// interpolated normal N is a convex combination of those, so N.L >= 2^17 too, up to the planes'
+// error: below 0.1 raw units per component (plane32.hpp: 1.126 + 0.626 d units of 2^-16, d < 2^13
+// pixels), 0.17 in length, which turns N by at most 0.17 / |N| rad (|N| in raw units). N's angle
+// to the terminator is at least asin(2^17 / (2^14 |N|)) >= 8 / |N| rad (|L| = 2^14, |N| <= 16386),
+// so at least 7.8 / |N| >= 2^-11.04 rad remain; unit_of's rounding and normalize_n's turn it by at
+// most 2^-12.6 rad more. So the computed N.L stays positive: the max(0, .) and the specular gate
+// never act. tests/shade/test_linear_diffuse.cpp checks it at the margin with short normals.
 template <int MaxLights>
 [[nodiscard]] constexpr bool lit_everywhere(const lighting<MaxLights>& lt, const std::int32_t (*n)[3]) {
     for (int i = 0; i < lt.dir_count; ++i) {
