@@ -211,3 +211,14 @@ TEST(LinearDiffuse, LitEverywhereNeedsTheMarginAtEveryVertex) {
     n[2][2] = -1;  // light 0 behind that vertex
     EXPECT_FALSE(lit_everywhere(lt, n));
 }
+
+// What the form costs in RAM: the adaptive kernel's second combined kernel (its two lighting copies
+// and matrices), printed for docs/shading.md; a MaxLights 1 kernel has none.
+TEST(LinearDiffuse, TheSecondKernelsSize) {
+    using fb = framebuffer<rgb565>;
+    using linear_kernel = combined_shader<fb, depth_buffer, F | feature_linear_diffuse, 4>;
+    std::printf("second kernel: %zu bytes at MaxLights 4; adaptive_shader: %zu bytes at MaxLights 4, %zu at 1\n",
+                sizeof(linear_kernel), sizeof(adaptive_shader<fb, depth_buffer, F, 4>),
+                sizeof(adaptive_shader<fb, depth_buffer, F, 1>));
+    EXPECT_GT(sizeof(adaptive_shader<fb, depth_buffer, F, 4>), sizeof(linear_kernel));
+}

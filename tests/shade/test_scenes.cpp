@@ -226,3 +226,20 @@ TEST(ShadeScenes, AdaptiveTargetsAgainstTheReference) {
             }
     }
 }
+
+// The fill lights' scene (three directional lights) takes the 3x3 diffuse form: it fits 32 bits, and
+// its error (printed for docs/shading.md) leaves most of a 1 LSB budget.
+TEST(ShadeScenes, FillLightsFitTheLinearForm) {
+    const host_mesh m = scene_mesh("bunny");
+    scene_params p;
+    p.point_light = false;
+    p.fill_lights = max_fill_lights;
+    scene_setup s;
+    std::string err;
+    ASSERT_TRUE(make_scene_setup(m, p, s, err)) << err;
+    ASSERT_EQ(s.lt.dir_count, 3);
+    EXPECT_TRUE(q3d::shade::linear_diffuse_fits(s.lt));
+    const std::uint32_t e = q3d::shade::linear_diffuse_error_q8(s.lt);
+    std::printf("fill lights: the 3x3 form's error is %u / 256 LSB\n", e);
+    EXPECT_LT(e, 64u);
+}

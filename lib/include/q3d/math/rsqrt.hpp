@@ -10,8 +10,9 @@
 //   a Newton step from the interval's midpoint computes (y0 (3 - U y0^2) / 2 is linear in U once y0 is
 //   fixed), without the four products that form U y0^2.
 // Error |m - 2^shift / sqrt(x)|: at most 0.754 LSB of m over EVERY uint32 x (relative error
-//   < 2^-15.40). The parts: the line's 0.186, the roundings of A_i and B_i and the product's floor
-//   0.094, the final rounding 0.5 (0.78 in all; the worst input measures 0.754). The
+//   < 2^-15.40). The parts, derived: the line's f'' h^2 / 16 <= 0.1875 (h = 1/128 at U = 1), the
+//   roundings of A_i and B_i and the product's floor 1/32 each, the final rounding 0.5 (0.78 in all;
+//   the worst input measures 0.754). The
 //   approximation is a function of (interval, 16-bit position) and the true value is monotone in the
 //   bits below them, so tests/math checks every pair at both ends of those bits (every uint32 in
 //   effect), and q3d_math_report --exhaustive32 measures every x. Even powers of two are exact.

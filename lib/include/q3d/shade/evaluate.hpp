@@ -99,6 +99,16 @@ using q3d::detail::unit_i32;
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
+// The specular term ks * s of one light added to acc, s = specular_lookup_signed(spec, t) with t the
+// rounded N.H (add_light's; light_sum_linear's, whose gate is open).
+template <class Spec>
+Q3D_SHADE_HOT constexpr void add_specular(rgb_intensity& acc, std::int32_t t, const std::uint32_t* ks, const Spec& spec) {
+    const std::uint32_t s = specular_lookup_signed(spec, t);
+    acc.r += (ks[0] * s) >> 7;
+    acc.g += (ks[1] * s) >> 7;
+    acc.b += (ks[2] * s) >> 7;
+}
+
 // One light's terms added to acc (forced inline: out of line its vectors go through memory, a memcpy
 // each on the M0). Where N.L <= 0 nothing is added: d = max(0, round(N.L)) is 0 and the specular gate
 // (N.L > 0) is closed, so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
@@ -123,10 +133,7 @@ Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, unit_i32 n, unit_i32 
         (void)spec;
         (void)t;
     } else {
-        const std::uint32_t s = specular_lookup_signed(spec, t);
-        acc.r += (ks[0] * s) >> 7;
-        acc.g += (ks[1] * s) >> 7;
-        acc.b += (ks[2] * s) >> 7;
+        add_specular(acc, t, ks, spec);
     }
 }
 

@@ -116,14 +116,8 @@ template <unsigned Features, int MaxLights>
     rgb_intensity acc{pl.start[0] + diffuse(ll.m[0]), pl.start[1] + diffuse(ll.m[1]), pl.start[2] + diffuse(ll.m[2])};
     if constexpr ((Features & feature_specular) != 0) {
         const int count = pl.dir_count < MaxLights ? pl.dir_count : MaxLights;
-        for (int i = 0; i < count; ++i) {
-            const light_px& t = pl.dir[i];
-            const std::int32_t tt = (detail::dot_i32(n, t.h) + 128) >> 8;
-            const std::uint32_t s = specular_lookup_signed(pl.spec, tt);
-            acc.r += (t.ks[0] * s) >> 7;
-            acc.g += (t.ks[1] * s) >> 7;
-            acc.b += (t.ks[2] * s) >> 7;
-        }
+        for (int i = 0; i < count; ++i)  // add_light's specular term, t = round(N.H / 2^8)
+            detail::add_specular(acc, (detail::dot_i32(n, pl.dir[i].h) + 128) >> 8, pl.dir[i].ks, pl.spec);
     }
     return acc;
 }
