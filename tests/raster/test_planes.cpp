@@ -461,6 +461,25 @@ TEST(RasterPlanes, ShadersWithoutDepthGetNoDepthPlane) {
     EXPECT_GT(with_depth, 0);
 }
 
+// A random triangle of M varyings around a 64 x 64 clip (subpixel 4), and the config that draws
+// it (no culling): the set-up of the varyings_used and window tests.
+template <int M>
+void random_triangle(std::mt19937& rng, q3d::screen_vertex<M> (&v)[3]) {
+    std::uniform_int_distribution<int> pos(-200, 64 * 16 + 200), val(-32767, 32767);
+    for (auto& p : v) {
+        p.x = pos(rng);
+        p.y = pos(rng);
+        p.z = static_cast<std::uint16_t>(std::uniform_int_distribution<int>(0, 65535)(rng));
+        for (int i = 0; i < M; ++i) p.v[i] = val(rng);
+    }
+}
+q3d::raster_config clip64_config() {
+    q3d::raster_config cfg;
+    cfg.clip = rect{0, 0, 64, 64};
+    cfg.cull = q3d::cull_mode::none;
+    return cfg;
+}
+
 // A shader with varyings_used (rasterize.hpp) gets planes only for the varyings it reads: those are
 // the spans every shader gets, the others are 0. Random triangles, every mask of the three varyings.
 struct masked_sink {
@@ -474,19 +493,11 @@ struct masked_sink {
 TEST(RasterPlanes, VaryingsUsedSetsUpOnlyThoseVaryings) {
     static_assert(q3d::has_varyings_used<masked_sink>::value && !q3d::has_varyings_used<no_depth_sink>::value);
     std::mt19937 rng(raster_test::seed("VaryingsUsedSetsUpOnlyThoseVaryings"));
-    std::uniform_int_distribution<int> pos(-200, 64 * 16 + 200), val(-32767, 32767);
-    q3d::raster_config cfg;
-    cfg.clip = rect{0, 0, 64, 64};
-    cfg.cull = q3d::cull_mode::none;
+    const q3d::raster_config cfg = clip64_config();
     long checked = 0;
     for (int trial = 0; trial < 2000; ++trial) {
         vtx v[3]{};
-        for (vtx& p : v) {
-            p.x = pos(rng);
-            p.y = pos(rng);
-            p.z = static_cast<std::uint16_t>(std::uniform_int_distribution<int>(0, 65535)(rng));
-            for (int i = 0; i < NV; ++i) p.v[i] = val(rng);
-        }
+        random_triangle(rng, v);
         std::vector<q3d::span<NV>> all;
         ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, [&](const q3d::span<NV>& sp) { all.push_back(sp); }),
                   q3d::status::ok);
@@ -509,3 +520,52 @@ TEST(RasterPlanes, VaryingsUsedSetsUpOnlyThoseVaryings) {
 }
 
 } // namespace
+
+// A shader with a window (rasterize.hpp, span_window) gets spans of W varyings: those of its window
+// [first, first + W) of the vertices' 6, as a shader of all 6 gets them (the same planes), with
+// varyings_used's bits counted from first. Random triangles, every first the clamp allows and two
+// outside it (clamped), every mask of the window.
+struct window_sink {
+    static constexpr int span_varyings = 3;
+    int first = 0;
+    std::uint32_t mask = 7;
+    std::vector<q3d::span<3>> spans;
+    void begin_triangle(const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&) {}
+    std::uint32_t varyings_used() const { return mask; }
+    int first_varying() const { return first; }
+    void operator()(const q3d::span<3>& sp) { spans.push_back(sp); }
+};
+
+TEST(RasterPlanes, AWindowGetsThoseVaryingsOnly) {
+    static_assert(q3d::span_window<window_sink, 6>::value == 3 && q3d::span_window<window_sink, 2>::value == 2 &&
+                  q3d::span_window<masked_sink, 6>::value == 6);
+    std::mt19937 rng(raster_test::seed("AWindowGetsThoseVaryingsOnly"));
+    q3d::raster_config cfg = clip64_config();
+    long checked = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        q3d::screen_vertex<6> v[3]{};
+        random_triangle(rng, v);
+        cfg.exact_varyings = trial % 2 == 0;  // the fast and the exact plane set-up
+        std::vector<q3d::span<6>> all;
+        ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, [&](const q3d::span<6>& sp) { all.push_back(sp); }),
+                  q3d::status::ok);
+        window_sink w;
+        w.first = trial % 6 - 1;  // -1 and 4 are clamped to 0 and 3
+        w.mask = static_cast<std::uint32_t>((trial / 6) % 8);
+        const int first = w.first < 0 ? 0 : (w.first > 3 ? 3 : w.first);
+        ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, w), q3d::status::ok);
+        ASSERT_EQ(w.spans.size(), all.size());
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            const q3d::span<6>& a = all[k];
+            const q3d::span<3>& b = w.spans[k];
+            ASSERT_TRUE(a.y == b.y && a.x0 == b.x0 && a.x1 == b.x1 && a.z == b.z && a.dz == b.dz);
+            for (int i = 0; i < 3; ++i) {
+                const bool used = ((w.mask >> i) & 1u) != 0;
+                EXPECT_EQ(b.v[i], used ? a.v[first + i] : 0) << "trial " << trial << " varying " << i;
+                EXPECT_EQ(b.dv[i], used ? a.dv[first + i] : 0) << "trial " << trial << " varying " << i;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000);
+}

@@ -57,6 +57,21 @@ struct has_varyings_used : std::false_type {};
 template <class S>
 struct has_varyings_used<S, std::void_t<decltype(std::declval<const S&>().varyings_used())>> : std::true_type {};
 
+// And it may read a window of the vertices' varyings: `static constexpr int span_varyings` (W < NV)
+// and `int first_varying() const`, asked after begin_triangle. Its spans are then span<W>, the
+// varyings [first, first + W) (first clamped into [0, NV - W]; varyings_used's bit i is then
+// v[first + i]), and only those get planes and per-row values. The adaptive kernel reads either the
+// normal or the vertex lighting, 3 of its 6 varyings: the window halves its rows' plane work
+// (docs/performance.md, "The adaptive kernel's window").
+template <class S, int NV, class = void>
+struct span_window {
+    static constexpr int value = NV;
+};
+template <class S, int NV>
+struct span_window<S, NV, std::void_t<decltype(S::span_varyings)>> {
+    static constexpr int value = S::span_varyings < NV ? S::span_varyings : NV;
+};
+
 namespace detail {
 
 // lim = max_vertex_raw(sub_bits) < 2^31: 32-bit compares.
@@ -159,6 +174,36 @@ template <int NV, bool Depth, bool Narrow>
     return t;
 }
 
+// A copy of s with only its varyings [first, first + W): the window's planes are then set up by the
+// W-varying make_triangle_planes every shader of W varyings uses. (A second instantiation for the
+// window made GCC -O3 keep the plane code out of line: +2 % on an x86-64 gouraud frame, callgrind.)
+// Element by element, not a loop (which GCC -Os turns into a memcpy call on the Cortex-M0).
+template <int W, int NV, int... I>
+[[nodiscard, gnu::always_inline]] inline screen_vertex<W> window_of(const screen_vertex<NV>& s, int first,
+                                                                 std::integer_sequence<int, I...>) {
+    screen_vertex<W> w;
+    w.x = s.x;
+    w.y = s.y;
+    w.z = s.z;
+    ((w.v[I] = s.v[first + I]), ...);
+    return w;
+}
+
+// The planes of the varyings [first, first + W) of the vertices (all of them when W = NV).
+template <int W, bool Depth, bool Narrow, int NV>
+[[nodiscard, gnu::always_inline]] inline triangle_planes<W, Depth> window_planes(
+    const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c, int first, std::int32_t area2,
+    int sub_bits, std::int32_t ex, std::int32_t ey, std::uint32_t used, bool exact) {
+    if constexpr (W < NV) {
+        constexpr auto seq = std::make_integer_sequence<int, W>{};
+        return make_triangle_planes<W, Depth, Narrow>(window_of<W>(a, first, seq), window_of<W>(b, first, seq),
+                                                      window_of<W>(c, first, seq), area2, sub_bits, ex, ey, used, exact);
+    } else {
+        (void)first;
+        return make_triangle_planes<NV, Depth, Narrow>(a, b, c, area2, sub_bits, ex, ey, used, exact);
+    }
+}
+
 // Emits rows [y0, y1) between two edges; `left` and `right` are positioned on row y0.
 template <int NV, bool Depth, class SpanFn>
 void emit_rows(edge_dda& left, edge_dda& right, std::int32_t y0, std::int32_t y1, const rect& clip,
@@ -205,15 +250,22 @@ template <int NV, bool Narrow, class SpanFn>
     const std::int32_t y_mid = (v1->y - (std::int32_t(1) << n) / 2 + (std::int32_t(1) << n) - 1) >> n;
 
     using shader = std::remove_reference_t<SpanFn>;
+    constexpr int W = span_window<shader, NV>::value;  // the varyings its spans carry
+    static_assert(W == NV || has_begin_triangle<shader, screen_vertex<NV>>::value,
+                  "a window's first varying is asked after begin_triangle");
     std::uint32_t used = ~0u;  // the varyings that get planes
+    int first = 0;             // the window's first varying
     if constexpr (has_begin_triangle<shader, screen_vertex<NV>>::value) {
         fn.begin_triangle(a, b, c);
         if constexpr (has_varyings_used<shader>::value) used = fn.varyings_used();
+        if constexpr (W < NV) {
+            first = fn.first_varying();
+            first = first < 0 ? 0 : (first > NV - W ? NV - W : first);
+        }
     }
     constexpr bool depth = span_uses_depth_v<SpanFn>;
-    const triangle_planes<NV, depth> planes =
-        make_triangle_planes<NV, depth, Narrow>(a, b, c, static_cast<std::int32_t>(area2), n, ex, ey, used,
-                                                cfg.exact_varyings);
+    const triangle_planes<W, depth> planes =
+        window_planes<W, depth, Narrow>(a, b, c, first, static_cast<std::int32_t>(area2), n, ex, ey, used, cfg.exact_varyings);
 
     // v1 left of the long edge v0->v2 puts the long edge on the right.
     const bool long_on_right = cross(*v0, *v1, *v2) < 0;

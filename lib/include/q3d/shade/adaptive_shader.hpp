@@ -220,11 +220,19 @@ public:
     // The area, pixels, below which a triangle is never frozen (0: every triangle is tried).
     void set_freeze_min_pixels(int pixels) { freeze_min_pixels_ = pixels; }
 
+    // The rasterizer's window (rasterize.hpp, span_window): with directional lights and a viewer at
+    // infinity a span carries the 3 varyings its triangle reads, from first_varying(): the vertex
+    // lighting (v[3..5]) at level (a), else the normal (v[0..2]). With point lights or a local viewer
+    // all 6 (normal and position). A span of all 6 (a caller that does not ask first_varying) is
+    // sliced here instead.
+    static constexpr int span_varyings = has_whole ? 3 : adaptive_varyings<Features>;
+    [[nodiscard]] int first_varying() const { return whole_ ? 3 : 0; }
+
     template <int NV>
     void operator()(const span<NV>& s) {
         if constexpr (has_whole) {
             if (whole_) {
-                gouraud_(slice<3>(s, 3));
+                gouraud_(window<3>(s, 3));
                 return;
             }
         }
@@ -240,13 +248,14 @@ public:
                 return;
             }
         }
-        draw_segments<path::exact>(kernel_, slice<nv_smooth>(s, 0));
+        draw_segments<path::exact>(kernel_, window<nv_smooth>(s, 0));
     }
-    // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings this triangle's spans read,
-    // the vertex lighting at level (a), the normal alone when frozen, else the normal (and position):
-    // no planes for the others.
+    // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings of the window this
+    // triangle's spans read, the normal alone when frozen, else all of it (the vertex lighting at
+    // level (a); the normal, and with point lights or a local viewer the position): no planes for the
+    // others.
     [[nodiscard]] std::uint32_t varyings_used() const {
-        return whole_ ? 0x38u : (frozen_triangle() ? 0x7u : (1u << nv_smooth) - 1u);
+        return frozen_triangle() ? 0x7u : (1u << span_varyings) - 1u;
     }
     // Whether the current triangle is lit with one L and H (adaptive_freeze.hpp).
     [[nodiscard]] bool frozen_triangle() const {
@@ -308,13 +317,13 @@ private:
     // register allocation (teapot, point light, 4 LSB: 15.77 M inlined, 15.71 M; x86-64 callgrind).
     template <int NV>
     [[gnu::noinline]] void draw_frozen(const span<NV>& s) {
-        draw_segments<path::frozen>(frozen_.kernel, slice<3>(s, 0));
+        draw_segments<path::frozen>(frozen_.kernel, window<3>(s, 0));
     }
     // A linear triangle's span, out of line as draw_frozen is, so that the exact path's code stays as
     // it was (inlined, it was not measured).
     template <int NV>
     [[gnu::noinline]] void draw_linear(const span<NV>& s) {
-        draw_segments<path::linear>(linear_.kernel, slice<3>(s, 0));
+        draw_segments<path::linear>(linear_.kernel, window<3>(s, 0));
     }
     template <path P>
     [[nodiscard]] const lighting<MaxLights>& lighting_of() const {
@@ -344,6 +353,17 @@ private:
     }
     static constexpr std::uint64_t most(const std::uint64_t* a) {
         return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]);
+    }
+    // The M varyings a level reads: s itself when the rasterizer's window gave just those, else
+    // varyings [from, from + M) of s.
+    template <int M, int NV>
+    static decltype(auto) window(const span<NV>& s, int from) {
+        if constexpr (NV == M) {
+            (void)from;
+            return (s);
+        } else {
+            return slice<M>(s, from);
+        }
     }
     // Varyings [from, from + M) of s as a span of M varyings. Element by element (a fold), not a
     // loop: GCC turns the loop into two memcpy calls, ~70 instructions a span on a Cortex-M0.
