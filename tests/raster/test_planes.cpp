@@ -569,3 +569,37 @@ TEST(RasterPlanes, AWindowGetsThoseVaryingsOnly) {
     }
     EXPECT_GT(checked, 1000);
 }
+
+// A shader whose begin_triangle takes the area (rasterize.hpp, has_begin_triangle_area) gets
+// triangle_area2's value, once per triangle that produces spans, before them.
+struct area_sink {
+    std::int64_t area2 = 0;
+    int begins = 0, spans_before = 0, spans = 0;
+    void begin_triangle(const vtx&, const vtx&, const vtx&) { ADD_FAILURE() << "the area form is preferred"; }
+    void begin_triangle(const vtx&, const vtx&, const vtx&, std::int64_t a) {
+        area2 = a;
+        ++begins;
+        spans_before = spans;
+    }
+    void operator()(const q3d::span<NV>&) { ++spans; }
+};
+
+TEST(RasterPlanes, BeginTriangleGetsTheArea) {
+    static_assert(q3d::has_begin_triangle_area<area_sink, vtx>::value &&
+                  !q3d::has_begin_triangle_area<masked_sink, vtx>::value);
+    std::mt19937 rng(raster_test::seed("BeginTriangleGetsTheArea"));
+    const q3d::raster_config cfg = clip64_config();
+    int drawn = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        vtx v[3]{};
+        random_triangle(rng, v);
+        area_sink a;
+        ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, a), q3d::status::ok);
+        if (a.spans == 0) continue;
+        ++drawn;
+        ASSERT_EQ(a.begins, 1);
+        EXPECT_EQ(a.spans_before, 0);
+        EXPECT_EQ(a.area2, q3d::triangle_area2(v[0], v[1], v[2])) << "trial " << trial;
+    }
+    EXPECT_GT(drawn, 500);
+}

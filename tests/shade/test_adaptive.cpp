@@ -65,6 +65,7 @@ template <class Shader>
 void begin(Shader& ad, const clip_vertex<6>* v) {
     ad.set_segment_min_interior(0);  // these spans carry no screen positions: the bound on every one
     ad.set_freeze_min_pixels(0);     // and every triangle tried for one L and H (adaptive_freeze.hpp)
+    ad.set_whole_min_pixels(0);      // and for level (a)
     EXPECT_TRUE(ad.triangle_hook()(0, 1, 2, v));
     screen_vertex<6> sv[3]{};
     for (int j = 0; j < 3; ++j)
@@ -386,6 +387,7 @@ int adaptive_vs_phong(const random_scene& sc, const screen_vertex<6> v[3], const
                       std::uint32_t budget, bool& whole) {
     frame64 fa, fp;
     adaptive_shader<framebuffer<rgb888>, no_depth, F, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, budget, 8);
+    ad.set_whole_min_pixels(0);  // the bound of level (a) on triangles of every size
     clip_vertex<6> cv[3]{};
     for (int j = 0; j < 3; ++j)
         for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
@@ -601,12 +603,9 @@ TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
     }
 }
 
-// The size shortcut (adaptive_shader::too_small_for_segments): a triangle with few pixels inside its
-// spans' ends goes exact without the segment bound, bit for bit phong's pixels; a large one still
-// gets segments. Level (a) is kept out by not recording the mesh triangle (the pipeline hook).
-TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
-    // One light towards the viewer, a dull highlight: the large triangle's bound allows segments.
-    random_scene sc;
+// One light towards the viewer, a dull highlight (n = 8), and a right triangle with legs of about
+// `size` pixels at (4, 4) whose vertex normals turn slowly: the scene of the size shortcuts below.
+void dull_scene(random_scene& sc) {
     light l;
     l.color = {200, 200, 200};
     l.vector = v16(0.3, 0.4, 1.0);
@@ -618,20 +617,37 @@ TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
     ASSERT_EQ(prepare(sc.ls, sc.mat, 12, sc.lt), status::ok);
     sc.storage.assign(specular_table::entries_for(recommended_specular_bits(8)), 0);
     ASSERT_EQ(prepare_specular(sc.spec, sc.storage.data(), sc.storage.size(), recommended_specular_bits(8), 8), status::ok);
+}
+void dull_triangle(int size, int turn, screen_vertex<6> v[3]) {
+    const int xy[3][2] = {{4, 4}, {4 + size, 6}, {6, 4 + size}};
+    for (int j = 0; j < 3; ++j) {
+        v[j].x = xy[j][0] * 16;
+        v[j].y = xy[j][1] * 16;
+        v[j].z = 100;
+        v[j].v[0] = 3 * turn * j;
+        v[j].v[1] = -2 * turn * j;
+        v[j].v[2] = 16380 - 3 * j;
+    }
+}
+raster_config clip64() {
     raster_config rc;
     rc.clip = {0, 0, 64, 64};
     rc.cull = cull_mode::none;
-    auto triangle = [&](int size, screen_vertex<6> v[3]) {
-        const int xy[3][2] = {{4, 4}, {4 + size, 6}, {6, 4 + size}};
-        for (int j = 0; j < 3; ++j) {
-            v[j].x = xy[j][0] * 16;
-            v[j].y = xy[j][1] * 16;
-            v[j].z = 100;
-            v[j].v[0] = 300 * j;
-            v[j].v[1] = -200 * j;
-            v[j].v[2] = 16380 - 3 * j;
-        }
-    };
+    return rc;
+}
+bool same_pixels(const frame64& a, const frame64& b) {
+    return std::equal(a.px.begin(), a.px.end(), b.px.begin(),
+                      [](rgb888 p, rgb888 q) { return p.r == q.r && p.g == q.g && p.b == q.b; });
+}
+
+// The size shortcut (adaptive_shader::too_small_for_segments): a triangle with few pixels inside its
+// spans' ends goes exact without the segment bound, bit for bit phong's pixels; a large one still
+// gets segments. Level (a) is kept out by not recording the mesh triangle (the pipeline hook).
+TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
+    random_scene sc;
+    dull_scene(sc);
+    const raster_config rc = clip64();
+    auto triangle = [](int size, screen_vertex<6> v[3]) { dull_triangle(size, 100, v); };
     for (int size : {5, 40}) {
         screen_vertex<6> v[3]{};
         triangle(size, v);
@@ -643,10 +659,39 @@ TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
         EXPECT_FALSE(ad.whole_triangle());
         if (size == 5) {
             EXPECT_EQ(ad.segment_length(), 1u);
-            EXPECT_TRUE(std::equal(fa.px.begin(), fa.px.end(), fp.px.begin(),
-                                   [](rgb888 a, rgb888 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }));
+            EXPECT_TRUE(same_pixels(fa, fp));
         } else {
             EXPECT_GT(ad.segment_length(), 1u);  // the bound ran and allows segments
         }
     }
+}
+
+// The whole-level shortcut (adaptive_shader::whole_min_pixels, default_whole_min_pixels): a mesh
+// triangle of fewer pixels goes exact without level (a)'s decision, bit for bit phong's pixels, where
+// with the shortcut off it is drawn whole; a larger one is still drawn whole.
+TEST(ShadeAdaptive, SmallTrianglesSkipTheWholeDecision) {
+    static_assert(default_whole_min_pixels > 0);
+    random_scene sc;
+    dull_scene(sc);
+    const raster_config rc = clip64();
+    for (int size : {4, 30})
+        for (int threshold : {default_whole_min_pixels, 0}) {
+            screen_vertex<6> v[3]{};
+            dull_triangle(size, 10, v);
+            clip_vertex<6> cv[3]{};
+            for (int j = 0; j < 3; ++j)
+                for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
+            frame64 fa, fp;
+            adaptive_shader<framebuffer<rgb888>, no_depth, Fd, 4> ad(fa.fb, nullptr, sc.lt, sc.spec, 1024, 8);
+            ad.set_whole_min_pixels(threshold);
+            ASSERT_TRUE(ad.triangle_hook()(0, 1, 2, static_cast<const clip_vertex<6>*>(cv)));
+            ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ad), status::ok);
+            phong_shader<framebuffer<rgb888>, no_depth, Fd, 4> ph(fp.fb, nullptr, sc.lt, sc.spec);
+            ASSERT_EQ(rasterize_triangle(v[0], v[1], v[2], rc, ph), status::ok);
+            const bool skipped = (size * size - 4) / 2 < threshold;  // the area, pixels
+            EXPECT_EQ(ad.whole_triangle(), !skipped) << "size " << size << ", threshold " << threshold;
+            if (skipped) {
+                EXPECT_TRUE(same_pixels(fa, fp)) << "size " << size;
+            }
+        }
 }

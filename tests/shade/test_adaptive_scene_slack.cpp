@@ -98,8 +98,10 @@ TEST(ShadeAdaptive, WholeTriangleBoundSlackOnStandardScenes) {
         const int w = s.cfg.width, h = s.cfg.height;
 
         frame whole(w, h), phong(w, h);
-        ASSERT_EQ(shade::draw_adaptive<features>(s.mesh, s.st, s.cfg, s.lt, s.spec, whole.fb, &whole.depth,
-                                                 0xFFFFFFFFu),
+        shade::adaptive_tuning every_size;  // level (a) on every triangle with a finite bound, however small
+        every_size.whole_min_pixels = 0;
+        ASSERT_EQ(shade::draw_adaptive_tuned<features>(every_size, s.mesh, s.st, s.cfg, s.lt, s.spec, whole.fb,
+                                                       &whole.depth, 0xFFFFFFFFu),
                   status::ok);
         ASSERT_EQ(shade::draw_phong<features>(s.mesh, s.st, s.cfg, s.lt, s.spec, phong.fb, &phong.depth), status::ok);
         std::vector<std::array<std::uint32_t, 3>> tris;

@@ -48,6 +48,15 @@ struct has_begin_triangle<S, V, std::void_t<decltype(std::declval<S&>().begin_tr
                                     std::declval<const V&>(), std::declval<const V&>(), std::declval<const V&>()))>>
     : std::true_type {};
 
+// It may take the triangle's twice signed area as well, `void begin_triangle(a, b, c, std::int64_t
+// area2)` (triangle_area2's value, which the set-up has computed anyway): then that one is called.
+template <class S, class V, class = void>
+struct has_begin_triangle_area : std::false_type {};
+template <class S, class V>
+struct has_begin_triangle_area<S, V, std::void_t<decltype(std::declval<S&>().begin_triangle(
+                                         std::declval<const V&>(), std::declval<const V&>(), std::declval<const V&>(),
+                                         std::int64_t{}))>> : std::true_type {};
+
 // Such a shader may also have `std::uint32_t varyings_used() const`: after begin_triangle, the bit
 // mask of the varyings its spans read on this triangle (bit i: v[i]). The others get no plane set-up
 // (their span values are 0), which saves a shader that picks its work per triangle (the adaptive
@@ -251,12 +260,14 @@ template <int NV, bool Narrow, class SpanFn>
 
     using shader = std::remove_reference_t<SpanFn>;
     constexpr int W = span_window<shader, NV>::value;  // the varyings its spans carry
-    static_assert(W == NV || has_begin_triangle<shader, screen_vertex<NV>>::value,
-                  "a window's first varying is asked after begin_triangle");
+    constexpr bool with_area = has_begin_triangle_area<shader, screen_vertex<NV>>::value;
+    constexpr bool begins = with_area || has_begin_triangle<shader, screen_vertex<NV>>::value;
+    static_assert(W == NV || begins, "a window's first varying is asked after begin_triangle");
     std::uint32_t used = ~0u;  // the varyings that get planes
     int first = 0;             // the window's first varying
-    if constexpr (has_begin_triangle<shader, screen_vertex<NV>>::value) {
-        fn.begin_triangle(a, b, c);
+    if constexpr (begins) {
+        if constexpr (with_area) fn.begin_triangle(a, b, c, static_cast<std::int64_t>(area2));
+        else fn.begin_triangle(a, b, c);
         if constexpr (has_varyings_used<shader>::value) used = fn.varyings_used();
         if constexpr (W < NV) {
             first = fn.first_varying();

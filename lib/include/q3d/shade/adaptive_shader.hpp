@@ -21,7 +21,8 @@
 //                            interpolated, not exact, lighting);
 //   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
 //                            level (a) decision (adaptive_whole.hpp's quick tests, ~500 operations on
-//                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell),
+//                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell;
+//                            none below whole_min_pixels, where the triangle goes exact),
 //                            the freeze decision (point lights, a local viewer), the linear
 //                            decision (two or more directional lights: lit_everywhere, 9 products a
 //                            light), and a reset of the lazily computed segment length;
@@ -39,6 +40,7 @@
 #include <utility>
 
 #include "q3d/geometry/vertex.hpp"
+#include "q3d/raster/rasterize.hpp"
 #include "q3d/raster/span.hpp"
 #include "q3d/shade/adaptive.hpp"
 #include "q3d/shade/adaptive_freeze.hpp"
@@ -97,13 +99,34 @@ struct adaptive_vertex {
 #endif
 inline constexpr int default_segment_min_interior = Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR;
 
-// adaptive_shader::too_small_to_freeze's default threshold, pixels (the triangle's area): below it
+// adaptive_shader::freeze_min_pixels' default threshold, pixels (the triangle's area): below it
 // the per-pixel normalisations a frozen triangle saves cost less than freezing it (docs/shading.md,
 // "One L and H per triangle"). Q3D_ADAPTIVE_FREEZE_MIN_PIXELS overrides it at compile time.
 #ifndef Q3D_ADAPTIVE_FREEZE_MIN_PIXELS
 #define Q3D_ADAPTIVE_FREEZE_MIN_PIXELS 16
 #endif
 inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
+
+// adaptive_shader::whole_min_pixels' default, pixels (the triangle's area): below it a triangle goes
+// exact (level (c)) without level (a)'s decision. That decision (the quick tests, sometimes the
+// split bound or whole_triangle_error) costs a Cortex-M0 ~1,200 instructions a triangle, while
+// level (a) saves ~230 a pixel: on the teapot's many small triangles the decision costs more than it
+// saves. Measured on the standard scenes (docs/shading.md, "Level (a) only where it pays"): 16 is
+// the best single value on the M0 at 4 LSB (at 1 LSB, where fewer triangles qualify, 24-32). Speed
+// only: the exact level is always within the budget. Q3D_ADAPTIVE_WHOLE_MIN_PIXELS overrides it at
+// compile time (how the measurement sweeps it); set_whole_min_pixels at run time.
+#ifndef Q3D_ADAPTIVE_WHOLE_MIN_PIXELS
+#define Q3D_ADAPTIVE_WHOLE_MIN_PIXELS 16
+#endif
+inline constexpr int default_whole_min_pixels = Q3D_ADAPTIVE_WHOLE_MIN_PIXELS;
+
+// The three size thresholds together (draw_adaptive's tuning): which triangles skip a decision whose
+// cost would not repay itself. Speed only: every setting keeps the budget.
+struct adaptive_tuning {
+    int segment_min_interior = default_segment_min_interior;  // set_segment_min_interior
+    int freeze_min_pixels = default_freeze_min_pixels;        // set_freeze_min_pixels
+    int whole_min_pixels = default_whole_min_pixels;          // set_whole_min_pixels
+};
 
 // Q3D_ADAPTIVE_LINEAR_DIFFUSE=0 builds the adaptive kernel without the 3x3 diffuse form of several
 // directional lights (its second combined kernel: code, and RAM in the shader object; docs/shading.md
@@ -167,9 +190,16 @@ public:
     };
     [[nodiscard]] triangle_hook_type triangle_hook() { return {this}; }
 
-    // The rasterizer's hook: once per rasterized triangle, before its first span.
+    // The rasterizer's hook: once per rasterized triangle, before its first span; area2, its twice
+    // signed area (subpixel^2), as the rasterizer's set-up computes it (triangle_area2).
     template <int NV>
     void begin_triangle(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) {
+        begin_triangle(a, b, c, triangle_area2(a, b, c));
+    }
+    template <int NV>
+    void begin_triangle(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c,
+                        std::int64_t area2) {
+        area2_ = area2 < 0 ? -area2 : area2;
         const screen_vertex<NV>* v[3] = {&a, &b, &c};
         for (int j = 0; j < 3; ++j)
             for (int i = 0; i < 3; ++i) {
@@ -196,7 +226,7 @@ public:
                     for (int i = 0; i < 3; ++i) tri_.n[j][i] = -tri_.n[j][i];
         }
         if constexpr (has_whole) {
-            if (budget_ != 0 && mesh_vertices(v)) {
+            if (budget_ != 0 && !area_below(whole_min_pixels_) && mesh_vertices(v)) {
                 if (!whole_known_) {
                     whole_fits_ = whole_level_fits();
                     whole_known_ = true;
@@ -204,7 +234,7 @@ public:
                 whole_ = whole_fits_;
             }
         }
-        if constexpr (can_freeze) frozen_.on = budget_ != 0 && !too_small_to_freeze(a, b, c) && freeze();
+        if constexpr (can_freeze) frozen_.on = budget_ != 0 && !area_below(freeze_min_pixels_) && freeze();
         if constexpr (can_linear) linear_.on = !whole_ && linear_.possible && lit_everywhere(*lt_, tri_.n);
         if (!whole_ && too_small_for_segments(a, b, c)) {
             set_length(1);  // level (c) without the segment bound
@@ -219,6 +249,14 @@ public:
     void set_segment_min_interior(int pixels) { segment_min_interior_ = pixels; }
     // The area, pixels, below which a triangle is never frozen (0: every triangle is tried).
     void set_freeze_min_pixels(int pixels) { freeze_min_pixels_ = pixels; }
+    // The area, pixels, below which a triangle goes exact without level (a)'s decision (0: every mesh
+    // triangle is tried for level (a)).
+    void set_whole_min_pixels(int pixels) { whole_min_pixels_ = pixels; }
+    void set_tuning(const adaptive_tuning& t) {
+        segment_min_interior_ = t.segment_min_interior;
+        freeze_min_pixels_ = t.freeze_min_pixels;
+        whole_min_pixels_ = t.whole_min_pixels;
+    }
 
     // The rasterizer's window (rasterize.hpp, span_window): with directional lights and a viewer at
     // infinity a span carries the 3 varyings its triangle reads, from first_varying(): the vertex
@@ -344,13 +382,6 @@ private:
         frozen_.kernel.set_lighting(frozen_.lights.lt, *spec_);
         return true;
     }
-    // Twice the triangle's area, subpixel^2.
-    template <int NV>
-    static std::int64_t twice_area(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) {
-        const std::int64_t cross = detail::mul_s64(std::int64_t(b.x) - a.x, std::int64_t(c.y) - a.y) -
-                                   detail::mul_s64(std::int64_t(c.x) - a.x, std::int64_t(b.y) - a.y);
-        return cross < 0 ? -cross : cross;
-    }
     static constexpr std::uint64_t most(const std::uint64_t* a) {
         return a[0] > a[1] ? (a[0] > a[2] ? a[0] : a[2]) : (a[1] > a[2] ? a[1] : a[2]);
     }
@@ -419,7 +450,7 @@ private:
     template <int NV>
     bool too_small_for_segments(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
         if (segment_min_interior_ <= 0) return false;
-        const std::int64_t area2 = twice_area(a, b, c);
+        const std::int64_t area2 = area2_;
         const std::int32_t ylo = a.y < b.y ? (a.y < c.y ? a.y : c.y) : (b.y < c.y ? b.y : c.y);
         const std::int32_t yhi = a.y > b.y ? (a.y > c.y ? a.y : c.y) : (b.y > c.y ? b.y : c.y);
         // In subpixel^2 units: area - 2 * rows, against segment_min_interior pixels.
@@ -427,10 +458,10 @@ private:
         const std::int64_t ends = (std::int64_t(yhi - ylo) * 2) << sub_bits_;
         return area - ends < (std::int64_t(segment_min_interior_) << (2 * sub_bits_));
     }
-    // Whether a triangle's area is below freeze_min_pixels_ (begin_triangle: then it is not frozen).
-    template <int NV>
-    bool too_small_to_freeze(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
-        return twice_area(a, b, c) < (std::int64_t(freeze_min_pixels_) << (2 * sub_bits_ + 1));
+    // Whether a triangle's area is below `pixels` (begin_triangle: below whole_min_pixels_ no level (a),
+    // below freeze_min_pixels_ no freeze).
+    bool area_below(int pixels) const {
+        return pixels > 0 && area2_ < (std::int64_t(pixels) << (2 * sub_bits_ + 1));
     }
     void set_length(std::uint32_t len) {
         length_ = len;
@@ -584,10 +615,12 @@ private:
     bool back_ = false;                 // two-sided: the triangle is lit as its back (normals negated)
     bool whole_ = false, whole_fits_ = false, whole_known_ = false;
     std::uint32_t length_ = 1;
+    std::int64_t area2_ = 0;            // twice the rasterized triangle's area, subpixel^2
     int k_ = 0;
     int sub_bits_ = 4;
     int segment_min_interior_ = default_segment_min_interior;  // pixels (too_small_for_segments)
     int freeze_min_pixels_ = default_freeze_min_pixels;        // pixels (begin_triangle)
+    int whole_min_pixels_ = default_whole_min_pixels;          // pixels (begin_triangle)
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
     struct no_whole_tests {};
     std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests

@@ -42,9 +42,19 @@ namespace detail {
     return neg ? -static_cast<std::int32_t>(mag) : static_cast<std::int32_t>(mag);
 }
 
+// write_ramp's inlining: forced on 64-bit CPUs, where GCC -O3's choice flips with the rest of the
+// program (x86-64 callgrind, dirframe/bunny/combined3: 11.30 M a frame inlined, 11.52 M after a change
+// elsewhere in adaptive_shader made it a call); left to the compiler on 32-bit ones, where -Os keeps
+// it out of line rather than copy it into its four call sites.
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__))
+#define Q3D_RAMP_INLINE [[gnu::always_inline]] inline
+#else
+#define Q3D_RAMP_INLINE inline
+#endif
+
 // Writes `len` pixels from x on with intensities starting at i and stepping by st.
 template <class Target, class Depth>
-inline void write_ramp(run_writer<Target>& out, depth_cursor<Depth>& z, int x, int len, rgb_intensity i,
+Q3D_RAMP_INLINE void write_ramp(run_writer<Target>& out, depth_cursor<Depth>& z, int x, int len, rgb_intensity i,
                        std::int32_t sr, std::int32_t sg, std::int32_t sb) {
     using px = typename Target::pixel_type;
     for (int j = 0; j < len; ++j, ++x) {

@@ -82,18 +82,30 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
 // cache: adaptive_varyings<Features> (6) varyings a vertex (normal + vertex lighting or position), in any of
 //   the cache forms above (clip_vertex, frame_vertex, band_frame).
+// draw_adaptive_tuned: the same with the size thresholds below which a triangle skips a decision
+//   (adaptive_tuning, adaptive_shader.hpp; speed only: draw_adaptive takes the defaults, measured on
+//   the standard scenes).
+template <unsigned Features, class Target, class Depth, int MaxLights,
+          class Vertices = clip_vertex<adaptive_varyings<Features>>>
+[[nodiscard]] status draw_adaptive_tuned(const adaptive_tuning& tuning, const mesh& m, const shade_transform& st,
+                                         const draw_config& cfg, const lighting<MaxLights>& lt,
+                                         const specular_table& spec, Target& target, Depth* depth,
+                                         std::uint32_t budget_q8, int k_max = 6, Vertices* cache = nullptr) {
+    draw_config c{};
+    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
+    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
+    shader.set_tuning(tuning);
+    shader.set_sub_bits(c.raster.sub_bits);
+    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
+                                                     shader.triangle_hook(), shader, cache);
+}
 template <unsigned Features, class Target, class Depth, int MaxLights,
           class Vertices = clip_vertex<adaptive_varyings<Features>>>
 [[nodiscard]] status draw_adaptive(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, std::uint32_t budget_q8, int k_max = 6,
                                    Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
-    shader.set_sub_bits(c.raster.sub_bits);
-    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
-                                                     shader.triangle_hook(), shader, cache);
+    return draw_adaptive_tuned<Features>(adaptive_tuning{}, m, st, cfg, lt, spec, target, depth, budget_q8, k_max, cache);
 }
 
 } // namespace q3d::shade
