@@ -26,7 +26,8 @@ const char* examples =
     "DIR/heat-SCENE-MODE.png (error heat maps of the first scene). Time figures need a Release build.\n"
     "examples:\n"
     "  q3d-sim tradeoff --out-dir out\n"
-    "  q3d-sim tradeoff --scenes sphere,teapot --frames 5 --shininess 128 --out-dir out128\n";
+    "  q3d-sim tradeoff --scenes sphere,teapot --frames 5 --shininess 128 --out-dir out128\n"
+    "  q3d-sim tradeoff --no-point-light --out-dir out-dir   (one directional light: the trade issue's setup)\n";
 
 std::vector<std::string> split_commas(const std::string& s) {
     std::vector<std::string> out;
@@ -92,6 +93,11 @@ int cmd_tradeoff(int argc, char** argv) {
     p.string_option("--scenes", "A,B,..", "scenes to measure (the first also gets heat maps)", &scenes_arg);
     p.int_option("--frames", "N", "frames timed per mode (the median is reported)", &frames, 1, 100000);
     p.int_option("--shininess", "N", "the material's shininess", &shininess, 1, 1024);
+    int fill_lights = 0;
+    bool no_point_light = false;
+    p.int_option("--fill-lights", "N", "more directional lights (0..2, as q3d-sim render's)", &fill_lights, 0,
+                 max_fill_lights);
+    p.flag("--no-point-light", "drop the scenes' point light (directional lights only)", &no_point_light);
     p.epilog(examples);
     if (auto stop = p.parse(argc, argv)) return *stop;
     const std::vector<std::string> scenes = split_commas(scenes_arg);
@@ -113,6 +119,8 @@ int cmd_tradeoff(int argc, char** argv) {
         if (!make_scene_mesh(scenes[si], 1, mesh, err)) return fail(err);
         scene_params sp;
         sp.shininess = shininess;
+        sp.fill_lights = fill_lights;
+        sp.point_light = !no_point_light;
         scene_setup setup;
         if (!make_scene_setup(mesh, sp, setup, err)) return fail(err);
         image_rgb reference;

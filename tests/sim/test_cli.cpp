@@ -86,6 +86,7 @@ TEST(SimCli, UsageErrorsExitTwoNamingTheOption) {
         {"render --view wireframe", "--view"},
         {"render --seed banana", "--seed"},
         {"render --fill-lights 3", "--fill-lights: expected an integer in 0..2"},
+        {"tradeoff --fill-lights 3", "--fill-lights: expected an integer in 0..2"},
         {"render -o", "-o needs a value"},
         {"render --scene cube --mesh x.obj", "--scene and --mesh exclude each other"},
         {"diff only-one.png", "missing B.png"},
@@ -194,6 +195,22 @@ TEST(SimCli, RenderWritesPngs) {
     const result f = run("render --scene sphere --size 64x64 --fill-lights 2 --no-point-light -o fill.png --quiet");
     EXPECT_EQ(f.code, 0) << f.err;
     EXPECT_TRUE(exists(scratch() + "/fill.png"));
+}
+
+// tradeoff with the setup (one directional light, no point light) and with fill lights: its
+// csv keeps its header, one row per mode.
+TEST(SimCli, TradeoffTakesTheLights) {
+    for (const char* lights : {"--no-point-light", "--no-point-light --fill-lights 2", "--fill-lights 1"}) {
+        const result r = run(std::string("tradeoff --scenes sphere --frames 1 --out-dir trade -q ") + lights);
+        ASSERT_EQ(r.code, 0) << lights << ": " << r.err;
+        std::ifstream csv(scratch() + "/trade/tradeoff.csv");
+        std::string header, line;
+        ASSERT_TRUE(std::getline(csv, header)) << lights;
+        EXPECT_EQ(header, "scene,mode,k,budget_lsb,ms_per_frame,psnr_db,max_err_lsb,mean_err_lsb,pct_pixels_over_1lsb");
+        int rows = 0;
+        while (std::getline(csv, line)) rows += line.rfind("sphere,", 0) == 0;
+        EXPECT_EQ(rows, 14) << lights;  // flat, gouraud, phong, combined k=1..6, adaptive at 5 budgets
+    }
 }
 
 TEST(SimCli, OverdrawViewCountsFragments) {
