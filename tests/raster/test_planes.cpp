@@ -525,16 +525,21 @@ TEST(RasterPlanes, VaryingsUsedSetsUpOnlyThoseVaryings) {
 // [first, first + W) of the vertices' 6, as a shader of all 6 gets them (the same planes), with
 // varyings_used's bits counted from first. Random triangles, every first the clamp allows and two
 // outside it (clamped), every mask of the window.
+namespace {
 struct window_sink {
     static constexpr int span_varyings = 3;
     int first = 0;
+    bool begun = false;  // first_varying answers 0 before begin_triangle: asked too early, the spans differ
     std::uint32_t mask = 7;
     std::vector<q3d::span<3>> spans;
-    void begin_triangle(const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&) {}
+    void begin_triangle(const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&, const q3d::screen_vertex<6>&) {
+        begun = true;
+    }
     std::uint32_t varyings_used() const { return mask; }
-    int first_varying() const { return first; }
+    int first_varying() const { return begun ? first : 0; }
     void operator()(const q3d::span<3>& sp) { spans.push_back(sp); }
 };
+} // namespace
 
 TEST(RasterPlanes, AWindowGetsThoseVaryingsOnly) {
     static_assert(q3d::span_window<window_sink, 6>::value == 3 && q3d::span_window<window_sink, 2>::value == 2 &&
@@ -545,7 +550,8 @@ TEST(RasterPlanes, AWindowGetsThoseVaryingsOnly) {
     for (int trial = 0; trial < 2000; ++trial) {
         q3d::screen_vertex<6> v[3]{};
         random_triangle(rng, v);
-        cfg.exact_varyings = trial % 2 == 0;  // the fast and the exact plane set-up
+        cfg.exact_varyings = (trial / 48) % 2 == 0;  // the fast and the exact plane set-up,
+        cfg.wide_setup = (trial / 96) % 2 == 1;      // the 32-bit and the 64-bit one, with every first
         std::vector<q3d::span<6>> all;
         ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, [&](const q3d::span<6>& sp) { all.push_back(sp); }),
                   q3d::status::ok);
@@ -572,6 +578,7 @@ TEST(RasterPlanes, AWindowGetsThoseVaryingsOnly) {
 
 // A shader whose begin_triangle takes the area (rasterize.hpp, has_begin_triangle_area) gets
 // triangle_area2's value, once per triangle that produces spans, before them.
+namespace {
 struct area_sink {
     std::int64_t area2 = 0;
     int begins = 0, spans_before = 0, spans = 0;
@@ -583,16 +590,18 @@ struct area_sink {
     }
     void operator()(const q3d::span<NV>&) { ++spans; }
 };
+} // namespace
 
 TEST(RasterPlanes, BeginTriangleGetsTheArea) {
     static_assert(q3d::has_begin_triangle_area<area_sink, vtx>::value &&
                   !q3d::has_begin_triangle_area<masked_sink, vtx>::value);
     std::mt19937 rng(raster_test::seed("BeginTriangleGetsTheArea"));
-    const q3d::raster_config cfg = clip64_config();
+    q3d::raster_config cfg = clip64_config();
     int drawn = 0;
     for (int trial = 0; trial < 2000; ++trial) {
         vtx v[3]{};
         random_triangle(rng, v);
+        cfg.wide_setup = trial % 2 == 1;  // the area in 32 and in 64 bits
         area_sink a;
         ASSERT_EQ(q3d::rasterize_triangle(v[0], v[1], v[2], cfg, a), q3d::status::ok);
         if (a.spans == 0) continue;

@@ -603,6 +603,7 @@ TEST(ShadeAdaptive, BoundShortcutsMatch64Bit) {
     }
 }
 
+namespace {
 // One light towards the viewer, a dull highlight (n = 8), and a right triangle with legs of about
 // `size` pixels at (4, 4) whose vertex normals turn slowly: the scene of the size shortcuts below.
 void dull_scene(random_scene& sc) {
@@ -639,6 +640,7 @@ bool same_pixels(const frame64& a, const frame64& b) {
     return std::equal(a.px.begin(), a.px.end(), b.px.begin(),
                       [](rgb888 p, rgb888 q) { return p.r == q.r && p.g == q.g && p.b == q.b; });
 }
+} // namespace
 
 // The size shortcut (adaptive_shader::too_small_for_segments): a triangle with few pixels inside its
 // spans' ends goes exact without the segment bound, bit for bit phong's pixels; a large one still
@@ -668,7 +670,8 @@ TEST(ShadeAdaptive, SmallTrianglesSkipTheSegmentBound) {
 
 // The whole-level shortcut (adaptive_shader::whole_min_pixels, default_whole_min_pixels): a mesh
 // triangle of fewer pixels goes exact without level (a)'s decision, bit for bit phong's pixels, where
-// with the shortcut off it is drawn whole; a larger one is still drawn whole.
+// with the shortcut off it is drawn whole; a larger one is still drawn whole. Drawn whole, the pixels
+// are gouraud_shader's of the vertex lighting (v[3..5], the rasterizer's window from first_varying 3).
 TEST(ShadeAdaptive, SmallTrianglesSkipTheWholeDecision) {
     static_assert(default_whole_min_pixels > 0);
     random_scene sc;
@@ -678,6 +681,14 @@ TEST(ShadeAdaptive, SmallTrianglesSkipTheWholeDecision) {
         for (int threshold : {default_whole_min_pixels, 0}) {
             screen_vertex<6> v[3]{};
             dull_triangle(size, 10, v);
+            screen_vertex<3> lit[3]{};  // the vertex lighting alone, 8.7 (any values: level (a) only interpolates them)
+            for (int j = 0; j < 3; ++j) {
+                for (int c = 0; c < 3; ++c) v[j].v[3 + c] = 9000 + 4000 * j - 2500 * c;
+                lit[j].x = v[j].x;
+                lit[j].y = v[j].y;
+                lit[j].z = v[j].z;
+                for (int c = 0; c < 3; ++c) lit[j].v[c] = v[j].v[3 + c];
+            }
             clip_vertex<6> cv[3]{};
             for (int j = 0; j < 3; ++j)
                 for (int c = 0; c < 6; ++c) cv[j].v[c] = v[j].v[c];
@@ -692,6 +703,11 @@ TEST(ShadeAdaptive, SmallTrianglesSkipTheWholeDecision) {
             EXPECT_EQ(ad.whole_triangle(), !skipped) << "size " << size << ", threshold " << threshold;
             if (skipped) {
                 EXPECT_TRUE(same_pixels(fa, fp)) << "size " << size;
+            } else {
+                frame64 fg;
+                gouraud_shader<framebuffer<rgb888>, no_depth> g(fg.fb, nullptr);
+                ASSERT_EQ(rasterize_triangle(lit[0], lit[1], lit[2], rc, g), status::ok);
+                EXPECT_TRUE(same_pixels(fa, fg)) << "size " << size << ", threshold " << threshold;
             }
         }
 }

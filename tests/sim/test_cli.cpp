@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "image/image.hpp"
 
@@ -198,19 +199,34 @@ TEST(SimCli, RenderWritesPngs) {
 }
 
 // tradeoff with the setup (one directional light, no point light) and with fill lights: its
-// csv keeps its header, one row per mode.
+// csv keeps its header, one row per mode, and the lights change the scene (phong's error differs).
 TEST(SimCli, TradeoffTakesTheLights) {
-    for (const char* lights : {"--no-point-light", "--no-point-light --fill-lights 2", "--fill-lights 1"}) {
-        const result r = run(std::string("tradeoff --scenes sphere --frames 1 --out-dir trade -q ") + lights);
+    std::vector<std::string> phong_rows;
+    int dir = 0;
+    for (const char* lights : {"", "--no-point-light", "--no-point-light --fill-lights 2", "--fill-lights 1"}) {
+        const std::string out = "trade" + std::to_string(dir++);
+        const result r = run("tradeoff --scenes sphere --frames 1 -q --out-dir " + out + " " + lights);
         ASSERT_EQ(r.code, 0) << lights << ": " << r.err;
-        std::ifstream csv(scratch() + "/trade/tradeoff.csv");
+        std::ifstream csv(scratch() + "/" + out + "/tradeoff.csv");
         std::string header, line;
         ASSERT_TRUE(std::getline(csv, header)) << lights;
         EXPECT_EQ(header, "scene,mode,k,budget_lsb,ms_per_frame,psnr_db,max_err_lsb,mean_err_lsb,pct_pixels_over_1lsb");
         int rows = 0;
-        while (std::getline(csv, line)) rows += line.rfind("sphere,", 0) == 0;
+        std::string phong;  // phong's psnr_db and mean_err_lsb (the fields after its time)
+        while (std::getline(csv, line)) {
+            rows += line.rfind("sphere,", 0) == 0;
+            if (line.rfind("sphere,phong,", 0) != 0) continue;
+            std::vector<std::string> f;
+            std::stringstream fields(line);
+            for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+            ASSERT_EQ(f.size(), 9u) << line;
+            phong = f[5] + "," + f[7];
+        }
         EXPECT_EQ(rows, 14) << lights;  // flat, gouraud, phong, combined k=1..6, adaptive at 5 budgets
+        phong_rows.push_back(phong);
     }
+    for (std::size_t i = 1; i < phong_rows.size(); ++i)
+        EXPECT_NE(phong_rows[i], phong_rows[0]) << "lights case " << i << " left the scene as it was";
 }
 
 TEST(SimCli, OverdrawViewCountsFragments) {

@@ -1,7 +1,8 @@
 // q3d/raster/rasterize.hpp - one screen-space triangle into spans (the conventions: raster/config.hpp).
 //
-//   status rasterize_triangle(a, b, c, cfg, fn) calls fn(const span<NV>&) once per covered row, top to
-//   bottom, each span clipped to cfg.clip. ok also when nothing is covered, the triangle has zero area
+//   status rasterize_triangle(a, b, c, cfg, fn) calls fn(const span<NV>&) (span<W> for a shader that
+//   reads a window of W varyings, span_window below) once per covered row, top to bottom, each span
+//   clipped to cfg.clip. ok also when nothing is covered, the triangle has zero area
 //   or is culled (cfg.cull: back culls area2 > 0, front culls area2 < 0). bad_argument, with no call of
 //   fn, for sub_bits outside 4..8, a vertex beyond max_vertex_raw(sub_bits) or a varying outside
 //   [-32767, 32767]. A shader declaring `uses_depth = false` (span.hpp) gets z = dz = 0 and no depth setup.
@@ -58,9 +59,10 @@ struct has_begin_triangle_area<S, V, std::void_t<decltype(std::declval<S&>().beg
                                          std::int64_t{}))>> : std::true_type {};
 
 // Such a shader may also have `std::uint32_t varyings_used() const`: after begin_triangle, the bit
-// mask of the varyings its spans read on this triangle (bit i: v[i]). The others get no plane set-up
-// (their span values are 0), which saves a shader that picks its work per triangle (the adaptive
-// kernel reads either the normal or the vertex lighting) a third of its set-up.
+// mask of the varyings its spans read on this triangle (bit i: v[i]; with a window, v[first + i]).
+// The others get no plane set-up (their span values are 0), which saves a shader that picks its work
+// per triangle (the adaptive kernel's frozen triangles read the normal, not the position) part of its
+// set-up.
 template <class S, class = void>
 struct has_varyings_used : std::false_type {};
 template <class S>

@@ -19,14 +19,19 @@
 //                            records the vertices, so level (a) is used only on fan triangles whose
 //                            vertices are the mesh's own (a clipped polygon's new vertices carry
 //                            interpolated, not exact, lighting);
-//   begin_triangle(a, b, c)  the rasterizer's, once per rasterized triangle before its spans: the
+//   begin_triangle(a, b, c, area2)
+//                            the rasterizer's (area2: the set-up's twice signed area; the 3-argument
+//                            form computes it), once per rasterized triangle before its spans: the
 //                            level (a) decision (adaptive_whole.hpp's quick tests, ~500 operations on
 //                            a Cortex-M0; whole_triangle_error, ~4k, only where they cannot tell;
-//                            none below whole_min_pixels, where the triangle goes exact),
+//                            none below whole_min_pixels, where levels (b) and (c) draw it),
 //                            the freeze decision (point lights, a local viewer), the linear
 //                            decision (two or more directional lights: lit_everywhere, 9 products a
 //                            light), and a reset of the lazily computed segment length;
-//   varyings_used()          then: the varyings the level reads (no planes are set up for the rest);
+//   first_varying(), varyings_used()
+//                            then: the window of 3 varyings the level reads (span_varyings, with
+//                            directional lights only: the vertex lighting or the normal) and, counted
+//                            from its first, those that get planes (no planes for the rest);
 //   operator()(span)         per span of n pixels: (a) when chosen; else n <= 2 or L_max < 2: (c);
 //                            else (b), L_max computed at the triangle's first span of 3+ pixels from
 //                            triangle_weights and the span's steps (after a ~30-operation lower bound,
@@ -107,8 +112,9 @@ inline constexpr int default_segment_min_interior = Q3D_ADAPTIVE_SEGMENT_MIN_INT
 #endif
 inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
 
-// adaptive_shader::whole_min_pixels' default, pixels (the triangle's area): below it a triangle goes
-// exact (level (c)) without level (a)'s decision. That decision (the quick tests, sometimes the
+// adaptive_shader::whole_min_pixels' default, pixels (the triangle's area): below it a triangle is
+// drawn by levels (b) and (c) without level (a)'s decision (exact, unless it is large enough for the
+// segment bound, segment_min_interior, or takes the 3x3 form of several lights). That decision (the quick tests, sometimes the
 // split bound or whole_triangle_error) costs a Cortex-M0 ~1,200 instructions a triangle, while
 // level (a) saves ~230 a pixel: on the teapot's many small triangles the decision costs more than it
 // saves. Measured on the standard scenes (docs/shading.md, "Level (a) only where it pays"): 16 is
@@ -291,7 +297,8 @@ public:
     // The rasterizer's (rasterize.hpp), after begin_triangle: the varyings of the window this
     // triangle's spans read, the normal alone when frozen, else all of it (the vertex lighting at
     // level (a); the normal, and with point lights or a local viewer the position): no planes for the
-    // others.
+    // others. Counted from first_varying(), as rasterize.hpp's window contract has it: a caller that
+    // does not ask first_varying must not apply this mask to the 6 varyings.
     [[nodiscard]] std::uint32_t varyings_used() const {
         return frozen_triangle() ? 0x7u : (1u << span_varyings) - 1u;
     }

@@ -64,6 +64,7 @@ Q3D_RAMP_INLINE void write_ramp(run_writer<Target>& out, depth_cursor<Depth>& z,
         i.b = advance(i.b, sb);
     }
 }
+#undef Q3D_RAMP_INLINE
 
 } // namespace detail
 
