@@ -278,7 +278,8 @@ template <int NV, bool Narrow, class SpanFn>
     }
     constexpr bool depth = span_uses_depth_v<SpanFn>;
     const triangle_planes<W, depth> planes =
-        window_planes<W, depth, Narrow>(a, b, c, first, static_cast<std::int32_t>(area2), n, ex, ey, used, cfg.exact_varyings);
+        window_planes<W, depth, Narrow>(a, b, c, first, static_cast<std::int32_t>(area2), n, ex, ey, used,
+                                        cfg.exact_varyings);
 
     // v1 left of the long edge v0->v2 puts the long edge on the right.
     const bool long_on_right = cross(*v0, *v1, *v2) < 0;

@@ -114,13 +114,14 @@ inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
 
 // adaptive_shader::whole_min_pixels' default, pixels (the triangle's area): below it a triangle is
 // drawn by levels (b) and (c) without level (a)'s decision (exact, unless it is large enough for the
-// segment bound, segment_min_interior, or takes the 3x3 form of several lights). That decision (the quick tests, sometimes the
-// split bound or whole_triangle_error) costs a Cortex-M0 ~1,200 instructions a triangle, while
-// level (a) saves ~230 a pixel: on the teapot's many small triangles the decision costs more than it
-// saves. Measured on the standard scenes (docs/shading.md, "Level (a) only where it pays"): 16 is
-// the best single value on the M0 at 4 LSB (at 1 LSB, where fewer triangles qualify, 24-32). Speed
-// only: the exact level is always within the budget. Q3D_ADAPTIVE_WHOLE_MIN_PIXELS overrides it at
-// compile time (how the measurement sweeps it); set_whole_min_pixels at run time.
+// segment bound, segment_min_interior, or takes the 3x3 form of several lights). That decision (the
+// quick tests, sometimes the split bound or whole_triangle_error) costs a Cortex-M0 ~1,200
+// instructions a triangle, while level (a) saves ~230 a pixel: on the teapot's many small triangles
+// the decision costs more than it saves. Measured on the standard scenes (docs/shading.md, "Level
+// (a) only where it pays"): 16 is the best single value on the M0 at 4 LSB (at 1 LSB, where fewer
+// triangles qualify, 24-32). Speed only: the exact level is always within the budget.
+// Q3D_ADAPTIVE_WHOLE_MIN_PIXELS overrides it at compile time (how the measurement sweeps it);
+// set_whole_min_pixels at run time.
 #ifndef Q3D_ADAPTIVE_WHOLE_MIN_PIXELS
 #define Q3D_ADAPTIVE_WHOLE_MIN_PIXELS 16
 #endif
@@ -232,7 +233,7 @@ public:
                     for (int i = 0; i < 3; ++i) tri_.n[j][i] = -tri_.n[j][i];
         }
         if constexpr (has_whole) {
-            if (budget_ != 0 && !area_below(whole_min_pixels_) && mesh_vertices(v)) {
+            if (budget_ != 0 && !area_below(tuning_.whole_min_pixels) && mesh_vertices(v)) {
                 if (!whole_known_) {
                     whole_fits_ = whole_level_fits();
                     whole_known_ = true;
@@ -240,7 +241,7 @@ public:
                 whole_ = whole_fits_;
             }
         }
-        if constexpr (can_freeze) frozen_.on = budget_ != 0 && !area_below(freeze_min_pixels_) && freeze();
+        if constexpr (can_freeze) frozen_.on = budget_ != 0 && !area_below(tuning_.freeze_min_pixels) && freeze();
         if constexpr (can_linear) linear_.on = !whole_ && linear_.possible && lit_everywhere(*lt_, tri_.n);
         if (!whole_ && too_small_for_segments(a, b, c)) {
             set_length(1);  // level (c) without the segment bound
@@ -252,17 +253,13 @@ public:
     void set_sub_bits(int sub_bits) { sub_bits_ = sub_bits; }
     // The size below which a triangle that is not drawn whole goes exact without the segment bound
     // (pixels inside its spans' ends, estimated; 0: every triangle computes the bound).
-    void set_segment_min_interior(int pixels) { segment_min_interior_ = pixels; }
+    void set_segment_min_interior(int pixels) { tuning_.segment_min_interior = pixels; }
     // The area, pixels, below which a triangle is never frozen (0: every triangle is tried).
-    void set_freeze_min_pixels(int pixels) { freeze_min_pixels_ = pixels; }
+    void set_freeze_min_pixels(int pixels) { tuning_.freeze_min_pixels = pixels; }
     // The area, pixels, below which a triangle goes exact without level (a)'s decision (0: every mesh
     // triangle is tried for level (a)).
-    void set_whole_min_pixels(int pixels) { whole_min_pixels_ = pixels; }
-    void set_tuning(const adaptive_tuning& t) {
-        segment_min_interior_ = t.segment_min_interior;
-        freeze_min_pixels_ = t.freeze_min_pixels;
-        whole_min_pixels_ = t.whole_min_pixels;
-    }
+    void set_whole_min_pixels(int pixels) { tuning_.whole_min_pixels = pixels; }
+    void set_tuning(const adaptive_tuning& t) { tuning_ = t; }
 
     // The rasterizer's window (rasterize.hpp, span_window): with directional lights and a viewer at
     // infinity a span carries the 3 varyings its triangle reads, from first_varying(): the vertex
@@ -456,17 +453,17 @@ private:
     // within budget. docs/shading.md, "Level (b) only where it pays", has the measurement.
     template <int NV>
     bool too_small_for_segments(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
-        if (segment_min_interior_ <= 0) return false;
+        if (tuning_.segment_min_interior <= 0) return false;
         const std::int64_t area2 = area2_;
         const std::int32_t ylo = a.y < b.y ? (a.y < c.y ? a.y : c.y) : (b.y < c.y ? b.y : c.y);
         const std::int32_t yhi = a.y > b.y ? (a.y > c.y ? a.y : c.y) : (b.y > c.y ? b.y : c.y);
         // In subpixel^2 units: area - 2 * rows, against segment_min_interior pixels.
         const std::int64_t area = area2 / 2;
         const std::int64_t ends = (std::int64_t(yhi - ylo) * 2) << sub_bits_;
-        return area - ends < (std::int64_t(segment_min_interior_) << (2 * sub_bits_));
+        return area - ends < (std::int64_t(tuning_.segment_min_interior) << (2 * sub_bits_));
     }
-    // Whether a triangle's area is below `pixels` (begin_triangle: below whole_min_pixels_ no level (a),
-    // below freeze_min_pixels_ no freeze).
+    // Whether a triangle's area is below `pixels` (begin_triangle: below tuning_.whole_min_pixels no
+    // level (a), below tuning_.freeze_min_pixels no freeze).
     bool area_below(int pixels) const {
         return pixels > 0 && area2_ < (std::int64_t(pixels) << (2 * sub_bits_ + 1));
     }
@@ -625,9 +622,7 @@ private:
     std::int64_t area2_ = 0;            // twice the rasterized triangle's area, subpixel^2
     int k_ = 0;
     int sub_bits_ = 4;
-    int segment_min_interior_ = default_segment_min_interior;  // pixels (too_small_for_segments)
-    int freeze_min_pixels_ = default_freeze_min_pixels;        // pixels (begin_triangle)
-    int whole_min_pixels_ = default_whole_min_pixels;          // pixels (begin_triangle)
+    adaptive_tuning tuning_{};          // the size thresholds, pixels (too_small_for_segments, begin_triangle)
     std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
     struct no_whole_tests {};
     std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests
