@@ -11,6 +11,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_setup.hpp"
 #include "reference/reference.hpp"
 #include "render/plot.hpp"
 #include "render/tradeoff.hpp"
@@ -88,11 +89,13 @@ std::vector<plot_point> mode_points(const std::vector<tradeoff_row>& rows) {
 int cmd_tradeoff(int argc, char** argv) {
     arg_parser p("tradeoff", "Time every shading mode on the standard scenes and compare each with the double reference.");
     std::string out_dir = "tradeoff-out", scenes_arg = "sphere,torus,teapot,bunny";
-    int frames = 20, shininess = 32;
+    int frames = 20, shininess = 32, width = 240, height = 240;
     p.string_option("--out-dir", "DIR", "where the csv, the plot and the heat maps go", &out_dir);
     p.string_option("--scenes", "A,B,..", "scenes to measure (the first also gets heat maps)", &scenes_arg);
     p.int_option("--frames", "N", "frames timed per mode (the median is reported)", &frames, 1, 100000);
     p.int_option("--shininess", "N", "the material's shininess", &shininess, 1, 1024);
+    p.size_option("--size", "image size in pixels (the rasterizer's limit: see q3d-sim render --help)", &width,
+                  &height, max_image_side);
     int fill_lights = 0;
     bool no_point_light = false;
     p.int_option("--fill-lights", "N", "more directional lights (0..2, as q3d-sim render's)", &fill_lights, 0,
@@ -119,6 +122,8 @@ int cmd_tradeoff(int argc, char** argv) {
         if (!make_scene_mesh(scenes[si], 1, mesh, err)) return fail(err);
         scene_params sp;
         sp.shininess = shininess;
+        sp.width = width;
+        sp.height = height;
         sp.fill_lights = fill_lights;
         sp.point_light = !no_point_light;
         scene_setup setup;

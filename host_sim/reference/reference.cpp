@@ -100,7 +100,8 @@ std::array<double, 3> ref_light_at(const ref_lighting& rl, vec n, vec p) {
         const double ndl = dot(n, L);
         const double d = ndl > 0.0 ? ndl : 0.0;
         const double ndh = dot(n, H);
-        const double s = ndl > 0.0 && ndh > 0.0 ? std::pow(ndh, double(rl.shininess)) : 0.0;
+        const double gate = ndl <= 0.0 ? 0.0 : (ndl < 1.0 / 16.0 ? 16.0 * ndl : 1.0);  // evaluate.hpp's ramp
+        const double s = ndh > 0.0 ? gate * std::pow(ndh, double(rl.shininess)) : 0.0;
         for (int c = 0; c < 3; ++c) I[c] += l.kd[c] * d + l.ks[c] * s;
     }
     return I;

@@ -2,7 +2,7 @@
 //
 // The same scene as lib/ (render/scene_setup.hpp), the same coverage (lib/'s own pipeline and
 // rasterizer produce the spans, and the same depth test decides visibility), the same formula
-// (q3d/shade/light.hpp: Blinn-Phong, specular gated by N.L > 0, saturation at 255): only the
+// (q3d/shade/light.hpp: Blinn-Phong, specular gated by clamp(16 N.L, 0, 1), saturation at 255): only the
 // shading differs. At every pixel the interpolated normal (span value v + i * dv, read as a real
 // number) and position are used in double: normalised exactly (a zero normal is +z, as in lib/),
 // L, V, H exact, t^n by std::pow, colours Md * C / 255 exact; the sum is clamped to [0, 255] and

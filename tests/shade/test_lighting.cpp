@@ -56,7 +56,8 @@ double expect_dir(const rig& r, int c, const double n[3], const double l[3]) {
     for (double& h : H) h /= hn;
     const double ndl = n[0] * L[0] + n[1] * L[1] + n[2] * L[2];
     const double ndh = n[0] * H[0] + n[1] * H[1] + n[2] * H[2];
-    const double s = ndl > 0 && ndh > 0 ? std::pow(ndh, r.mat.shininess) : 0.0;
+    const double gate = std::clamp(16.0 * ndl, 0.0, 1.0);  // light.hpp's specular gate
+    const double s = ndh > 0 ? gate * std::pow(ndh, r.mat.shininess) : 0.0;
     return std::min(255.0, ma[c] + md[c] * std::max(0.0, ndl) + ms[c] * s);
 }
 
@@ -136,7 +137,8 @@ TEST(ShadeLighting, GrazingAndBehind) {
 }
 
 // Shininess 1 and the maximum, over a sweep of normals: error against double at the same quantised
-// normal (measured max printed: 0.01 LSB at n = 1 .. 0.4 at 256, 1.4 at 1024).
+// normal (measured max printed: 0.08 LSB at every n; 1 - |N - H|^2 / 2 near the highlight keeps the
+// q2_14 lengths' errors out of t, evaluate.hpp half_dot_t20).
 TEST(ShadeLighting, ShininessExtremesAgainstDouble) {
     std::mt19937 rng(shade_test::seed("ShininessExtremesAgainstDouble"));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -157,8 +159,7 @@ TEST(ShadeLighting, ShininessExtremesAgainstDouble) {
             worst = std::max(worst, std::fabs(ch(I.r) - expect_dir(r, 0, nd, l)));
         }
         std::printf("shininess %4d: max |lib - double| = %.3f LSB\n", n, worst);
-        // At n = 1024 the q2_14 rounding of N and H (~3e-5) times the slope n dominates.
-        EXPECT_LE(worst, n <= 256 ? 0.6 : 2.0) << "shininess " << n;
+        EXPECT_LE(worst, 0.1) << "shininess " << n;
     }
 }
 
@@ -361,9 +362,9 @@ TEST(ShadeLighting, PackBiasedMatchesPack) {
 }
 
 namespace {
-// The per-point formula of directional lights as evaluate.hpp wrote it before the per-draw
-// pixel_lighting (180164e): every light's terms added, the specular gate as a factor, the rounding
-// shifts as shr_round32. The reference light_at and the fast path must both equal.
+// The per-point formula of directional lights written plainly: every light's terms added, t = N.H
+// rounded (1 - |N - H|^2 / 2 from t >= 1 - 1/64), the specular gate as a factor (16 N.L below 1/16),
+// the rounding shifts as shr_round32. The reference light_at and the fast path must both equal.
 std::int32_t shr_round_reference(std::int32_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
 template <unsigned F, int N>
 rgb_intensity light_at_reference(const lighting<N>& lt, const specular_table& spec, vec3_n n) {
@@ -384,8 +385,14 @@ rgb_intensity light_at_reference(const lighting<N>& lt, const specular_table& sp
         acc.g += (t.kd[1] * d) >> 7;
         acc.b += (t.kd[2] * d) >> 7;
         if constexpr ((F & feature_specular) != 0) {
-            const std::int32_t t20 = std::clamp(shr_round_reference(dot(n, t.h), 8), 0, 1 << 20);
-            const std::uint32_t s = specular_lookup_reference(spec, static_cast<std::uint32_t>(t20)) * (ndl > 0 ? 1u : 0u);
+            std::int32_t t20 = shr_round_reference(dot(n, t.h), 8);
+            if (t20 >= (1 << 20) - (1 << 14)) {
+                const std::int32_t dx = n.x.raw() - t.h.x.raw(), dy = n.y.raw() - t.h.y.raw(), dz = n.z.raw() - t.h.z.raw();
+                t20 = (1 << 20) - shr_round_reference(dx * dx + dy * dy + dz * dz, 9);
+            }
+            t20 = std::clamp(t20, 0, 1 << 20);
+            std::uint32_t s = specular_lookup_reference(spec, static_cast<std::uint32_t>(t20)) * (ndl > 0 ? 1u : 0u);
+            if (d < 2048) s = (s * d) >> 11;
             acc.r += (t.ks[0] * s) >> 7;
             acc.g += (t.ks[1] * s) >> 7;
             acc.b += (t.ks[2] * s) >> 7;

@@ -24,7 +24,8 @@ constexpr unsigned F = feature_specular;
 template <int M>
 bool all_lit(const lighting<M>& lt, q3d::detail::unit_i32 n) {
     for (int i = 0; i < lt.dir_count; ++i)
-        if (shade::detail::dot_i32(n, shade::detail::widen(lt.dir[i].l)) <= 0) return false;
+        if (shade::detail::dot_i32(n, shade::detail::widen(lt.dir[i].l)) < (1 << 24))  // N.L >= 1/16:
+            return false;  // where lit_everywhere holds, the specular gate is open too
     return true;
 }
 
@@ -141,10 +142,11 @@ TEST(LinearDiffuse, FitsUpToItsLimitExactly) {
     EXPECT_FALSE(linear_diffuse_fits(lt));
 }
 
-// lit_everywhere's margin through the real normalisation: vertex normals at N.L = 2^17 exactly, some
-// nearly opposite (their interpolation is short, where unit_of's rounding weighs most), and every
-// normal interpolated between two of them, with the planes' error (+-0.1 raw units) added: the
-// computed N.L of each (unit_of_i32, the kernels' normalisation) is positive.
+// lit_everywhere's margin through the real normalisation: vertex normals at N.L = linear_lit_margin
+// exactly, some nearly opposite (their interpolation is short, where unit_of's rounding weighs most),
+// and every normal interpolated between two of them, with the planes' error (+-0.1 raw units) added:
+// the computed N.L of each (unit_of_i32, the kernels' normalisation), rounded to 1.15 as add_light
+// rounds it, opens the specular gate (>= specular_ramp_d15).
 TEST(LinearDiffuse, TheLitMarginHoldsForShortNormals) {
     std::mt19937 rng(shade_test::seed("LinearDiffuse.TheLitMarginHoldsForShortNormals"));
     std::normal_distribution<double> g(0.0, 1.0);
@@ -152,7 +154,7 @@ TEST(LinearDiffuse, TheLitMarginHoldsForShortNormals) {
     int checked = 0;
     std::int32_t worst = INT32_MAX;  // the smallest computed N.L, 2^28 units
     for (int t = 0; t < 2000; ++t) {
-        // L along a random direction; two vertex normals with N.L = 2^17 and opposite tangents.
+        // L along a random direction; two vertex normals at the margin and with opposite tangents.
         double l[3] = {g(rng), g(rng), g(rng)};
         const double ll = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
         for (double& c : l) c /= ll;
@@ -163,19 +165,20 @@ TEST(LinearDiffuse, TheLitMarginHoldsForShortNormals) {
         const vec3_n lq = shade_test::n14(int(std::lround(l[0] * 16384)), int(std::lround(l[1] * 16384)),
                                           int(std::lround(l[2] * 16384)));
         const q3d::detail::unit_i32 lw = shade::detail::widen(lq);
-        const double s = 8.0 / 16384.0;  // sin of the angle above the terminator: N.L = 2^17 for |N| = 1
+        const double s = double(shade::linear_lit_margin) / double(1 << 28);  // N.L at the margin for |N| = 1
         const double cs = std::sqrt(1 - s * s);
         std::int32_t v[2][3];
         for (int j = 0; j < 2; ++j)
             for (int c = 0; c < 3; ++c)
                 v[j][c] = static_cast<std::int32_t>(std::lround((s * l[c] + (j == 0 ? cs : -cs) * a[c] / la) * 16384));
         // Rounding may leave a vertex short of the margin: step it along L's largest component until
-        // its N.L with the rounded L reaches 2^17 (each step adds at least 16384 / sqrt(3)).
+        // its N.L with the rounded L reaches the margin (each step adds at least 16384 / sqrt(3)).
         const std::int32_t lc[3] = {lw.x, lw.y, lw.z};
         int big = 0;
         for (int c = 1; c < 3; ++c) big = std::abs(lc[c]) > std::abs(lc[big]) ? c : big;
         for (auto& vj : v)
-            while (lc[0] * vj[0] + lc[1] * vj[1] + lc[2] * vj[2] < (1 << 17)) vj[big] += lc[big] > 0 ? 1 : -1;
+            while (lc[0] * vj[0] + lc[1] * vj[1] + lc[2] * vj[2] < shade::linear_lit_margin)
+                vj[big] += lc[big] > 0 ? 1 : -1;
         lighting<1> lt;
         lt.dir_count = 1;
         lt.dir[0].l = lq;
@@ -191,21 +194,21 @@ TEST(LinearDiffuse, TheLitMarginHoldsForShortNormals) {
             const std::int32_t d = shade::detail::dot_i32(nn, lw);
             worst = std::min(worst, d);
             ++checked;
-            ASSERT_GT(d, 0) << "trial " << t << " w " << w;
+            ASSERT_GE(std::uint32_t(d + 4096) >> 13, shade::specular_ramp_d15) << "trial " << t << " w " << w;
         }
     }
     std::printf("lit margin: %d short and long normals, smallest computed N.L %d (2^28 units)\n", checked, worst);
 }
 
-// lit_everywhere: every vertex normal at N.L >= 2^17 for every light, else not.
+// lit_everywhere: every vertex normal at N.L >= linear_lit_margin (1/16 + 2^-10) for every light, else not.
 TEST(LinearDiffuse, LitEverywhereNeedsTheMarginAtEveryVertex) {
     lighting<2> lt;
     lt.dir_count = 2;
     lt.dir[0].l = shade_test::n14(0, 0, 16384);
     lt.dir[1].l = shade_test::n14(16384, 0, 0);
-    std::int32_t n[3][3] = {{8, 0, 16384}, {8, 0, 16384}, {8, 0, 16384}};  // N.L1 = 2^17
+    std::int32_t n[3][3] = {{1040, 0, 16384}, {1040, 0, 16384}, {1040, 0, 16384}};  // N.L1 = 2^24 + 2^18
     EXPECT_TRUE(lit_everywhere(lt, n));
-    n[2][0] = 7;  // one vertex just inside the margin for light 1
+    n[2][0] = 1039;  // one vertex just inside the margin for light 1
     EXPECT_FALSE(lit_everywhere(lt, n));
     n[2][0] = 16384;
     n[2][2] = -1;  // light 0 behind that vertex

@@ -229,6 +229,29 @@ TEST(SimCli, TradeoffTakesTheLights) {
         EXPECT_NE(phong_rows[i], phong_rows[0]) << "lights case " << i << " left the scene as it was";
 }
 
+// tradeoff --size: the trade at another size (the csv says the same scenes, the images are that size),
+// and the limits named in the usage error (exit 2) for sizes and shininesses out of range.
+TEST(SimCli, TradeoffTakesASizeAndNamesTheLimits) {
+    const result r = run("tradeoff --scenes cube --frames 1 -q --size 320x200 --out-dir trade_size");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream csv(scratch() + "/trade_size/tradeoff.csv");
+    std::string header, line;
+    ASSERT_TRUE(std::getline(csv, header));
+    ASSERT_TRUE(std::getline(csv, line));
+    EXPECT_EQ(line.rfind("cube,flat,", 0), 0u) << line;
+    q3d::sim::image_rgb heat;
+    std::string err;
+    ASSERT_TRUE(read_png(scratch() + "/trade_size/heat-cube-p.png", heat, err)) << err;
+    EXPECT_EQ(heat.width, 320);
+    EXPECT_EQ(heat.height, 200);
+    for (const char* bad : {"--size 0x200", "--size 4097x10", "--shininess 0", "--shininess 1025"}) {
+        const result b = run(std::string("tradeoff --scenes cube --frames 1 -q --out-dir trade_bad ") + bad);
+        EXPECT_EQ(b.code, 2) << bad;
+        EXPECT_NE(b.err.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << b.err;
+        EXPECT_TRUE(b.err.find("1..4096") != std::string::npos || b.err.find("1..1024") != std::string::npos) << b.err;
+    }
+}
+
 TEST(SimCli, OverdrawViewCountsFragments) {
     ASSERT_TRUE(render_available()) << "q3d-sim render fails on the cube";
     // The fan covers the viewport and beyond: a watertight rasterizer writes every pixel exactly once.

@@ -336,7 +336,7 @@ struct dot_range {
 //          (max(0, N.L) where N.L changes sign), ks at N.H = 0 for n = 1 (max(0, t)^1), and the
 //          saturation min(255, I) wherever the triangle's upper bound of I reaches 255: there I's
 //          whole slope, kd + ks n t^(n-1) per light, is the slope change;
-//   fixed  what does not shrink with L: the specular gate's jump ks t^n at a terminator, and twice
+//   fixed  what does not shrink with L: the specular gate ks t^n where N.L < 1/16 may be reached, and twice
 //          the evaluation's own noise (the per-pixel value is the formula plus an error e with
 //          |e| <= noise, so interpolating between two such values and comparing with a third errs
 //          by 2 * noise more): kd * dNL + ks * (n t^(n-1) * dNH + table error) per light, dNL / dNH
@@ -408,6 +408,7 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
                               bool fixed_vectors) {
     if (nl.hi <= -e.nl) return;  // unlit everywhere, even with the evaluation's error (gate closed too)
     const bool terminator = nl.lo < e.nl;
+    const bool ramp = nl.lo < specular_ramp_q14 + e.nl;  // the specular gate may act
     const std::uint64_t nlhi = nl.hi > 0 ? std::uint64_t(nl.hi) : 0;
     const bool spec = specular && nh.hi > -e.nh;
     const std::uint64_t nn = std::uint64_t(n);
@@ -432,7 +433,9 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
         w.hi[c] += (detail::mul_u64(d, nlhi + std::uint64_t(e.nl)) >> 14) + 1 + ((sp0 + 32767) >> 15);
         std::uint64_t noise = ((detail::mul_u64(d, std::uint64_t(e.nl)) + 16383) >> 14) +
                               ((detail::mul_u64(s, nh_noise) + (1ull << 29) - 1) >> 29);
-        if (terminator) w.fixed[c] += (sp0 + 32767) >> 15;  // the gate's jump
+        // The gate g in [0, 1] (evaluate.hpp) where 0 < N.L < 1/16 may be reached: g t^n = t^n - (1 - g) t^n,
+        // and (1 - g) t^n, between 0 and t^n, errs by at most t^n's maximum when interpolated.
+        if (ramp) w.fixed[c] += (sp0 + 32767) >> 15;
         w.fixed[c] += 2 * noise;
     }
 }

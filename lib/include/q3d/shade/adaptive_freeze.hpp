@@ -86,7 +86,8 @@ inline void add_freeze_error(std::uint64_t err[3], dot_range nl, std::int64_t h_
                              int n, bool specular, std::int64_t dnl, std::int64_t dnh, std::uint64_t table15) {
     if (dnl == 0 && dnh == 0) return;  // the same vectors on both sides: the same terms
     if (nl.hi + dnl + 3 <= 0) return;  // unlit on both sides everywhere (+3: u's rounding)
-    const bool gate = dnl != 0 && nl.lo < dnl + 3;  // N.L may be <= 0 on one side only
+    // N.L may be below the gate's 1/16 on one side (evaluate.hpp: g differs between the two sides)
+    const bool gate = dnl != 0 && nl.lo < specular_ramp_q14 + dnl + 3;
     std::uint64_t nnp1 = 0, p0 = 0;  // n t^(n-1), t^n at the largest t (1.15)
     if (specular && h_hi > -dnh) {
         const std::uint64_t t15 = h_hi + dnh > 0 ? std::uint64_t(h_hi + dnh) * 2 : 0;

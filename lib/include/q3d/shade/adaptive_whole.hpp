@@ -222,6 +222,8 @@ private:
         if (w2 >= (std::uint64_t(1) << 32)) return false;
         const std::int32_t nmin = std::int32_t(approx_sqrt64(std::uint64_t(g.nmin2))) - 1;  // as whole_triangle_error
         const std::int32_t lit_margin = (std::int32_t(e_.nl) + 1) * 16386;
+        // Lit past the specular gate's ramp too (evaluate.hpp), where the bounds take g = 1.
+        const std::int32_t open_margin = spec_ ? (specular_ramp_q14 + std::int32_t(e_.nl) + 1) * 16386 : lit_margin;
         const std::int32_t enh = std::int32_t(e_.nh), enl = std::int32_t(e_.nl);
         std::uint64_t W2 = 0, fixed = 16;
         std::uint32_t top[3];
@@ -229,7 +231,7 @@ private:
         for (int k = 0; k < lt.dir_count; ++k) {
             r.lit[k] = false;
             if (g.lmax[k] <= -lit_margin) continue;      // unlit everywhere: whole_triangle_error adds nothing
-            if (g.lmin[k] < lit_margin) return false;  // a terminator may cross: its kink term
+            if (g.lmin[k] < open_margin) return false;  // a terminator or the gate may cross: their terms
             r.lit[k] = true;
             const light_term& t = lt.dir[k];
             std::uint32_t b = 0;  // the table entry at or above t15 = 2 (range(H).hi + noise)

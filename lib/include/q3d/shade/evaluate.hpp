@@ -6,11 +6,11 @@
 //   p     the view-space position in 2^-(position_frac_bits + 8) units (read only with point lights
 //         or a local viewer; see varyings.hpp);
 //   spec  the t^n table of the material's shininess (read only with feature_specular).
-// Per light: d = max(0, N.L) and s = (N.L > 0 ? max(0, N.H) : 0)^n, then
+// Per light: d = max(0, N.L) and s = g(N.L) max(0, N.H)^n with the gate g = clamp(16 N.L, 0, 1), then
 //   I_c += (kd_c * d) >> 7 + (ks_c * s) >> 7          (kd, ks 8.8; d, s 1.15; I 8.16)
 // so each term is at most 2^24 and the sum of ambient plus 2 * 16 lights stays below 2^30: the
-// saturation at the end never sees a wrapped value. The specular term is gated by N.L > 0 (no
-// highlight on the unlit side), as in the reference.
+// saturation at the end never sees a wrapped value. The gate (no highlight on the unlit side) opens
+// over 0 < N.L < 1/16 rather than at once (gated_specular says why), as in the reference.
 // Local vectors: L = normalize(P_light - P) per point light, V = normalize(-P) for a local viewer
 // (else +z), H = normalize(L + V), each with normalize_n (<= 1 LSB per component, math/normalize.hpp).
 // Rounding: N.L and N.H are exact 2.28 dot products; d is rounded to 1.15; s comes from
@@ -99,11 +99,43 @@ using q3d::detail::unit_i32;
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-// The specular term ks * s of one light added to acc, s = specular_lookup_signed(spec, t) with t the
-// rounded N.H (add_light's; light_sum_linear's, whose gate is open).
+// N.H of the unit normal n and the unit half vector h (q2_14 raws) in 2^-20 units, for
+// specular_lookup. Away from the highlight it is the exact 2.28 dot product rounded. Near it
+// (t >= 1 - 1/64, where t^n's slope n t^(n-1) amplifies any error of t) it is 1 - |n - h|^2 / 2
+// instead: for unit vectors the two are equal, but n and h are each within 1 LSB of unit length and
+// the dot product carries their length errors a + b into t whole, which at n = 1024 is ~8 LSB of a
+// channel, while in |n - h|^2 / 2 they cancel to first order and only the direction errors e remain,
+// weighted by |n - h| (t' - t = (n - h).e + |e|^2 / 2): the smaller the closer to the peak, where
+// the slope is largest. Exact integer arithmetic: |n - h| < 0.19 there (|n - h|^2 = 2 - 2 t), each
+// component below 2^12 raw, the sum of squares below 2^26; rounded to 2^-20 (half up). At the
+// switch both forms are within their error of N.H, so the step between them is within that too.
+// Cost: one compare away from the highlight; 3 subtractions, 3 products and 4 operations near it.
+inline constexpr std::int32_t near_highlight_t20 = (1 << 20) - (1 << 14);  // t >= 1 - 1/64
+
+[[nodiscard]] Q3D_SHADE_HOT constexpr std::int32_t half_dot_t20(unit_i32 n, unit_i32 h) {
+    const std::int32_t t = (dot_i32(n, h) + 128) >> 8;
+    if (t < near_highlight_t20) return t;
+    const std::int32_t dx = n.x - h.x, dy = n.y - h.y, dz = n.z - h.z;
+    const std::int32_t d2 = dx * dx + dy * dy + dz * dz;  // |n - h|^2, 2^-28; 1 - t = d2 / 2 in 2^-29
+    return (1 << 20) - ((d2 + 256) >> 9);
+}
+
+// The specular gate: no highlight on the unlit side (N.L <= 0), opened gradually over
+// 0 < N.L < 1/16 (s times 16 N.L) instead of at once. A step at N.L = 0 would jump by ks t^n,
+// up to 64 LSB at n = 1 where t can still be 0.7 at the terminator, wherever the fixed-point N.L and
+// the exact one disagree in sign (a band of ~1e-4 in N.L); the ramp's slope turns that disagreement
+// into < 0.4 LSB (16 ks t^n 1e-4). d is the rounded N.L in 1.15 (add_light's), the product
+// s * d < 2^15 * 2^11 fits, truncated (< 2^-15 of s).
+[[nodiscard]] Q3D_SHADE_HOT constexpr std::uint32_t gated_specular(std::uint32_t s, std::uint32_t d15) {
+    return d15 < specular_ramp_d15 ? (s * d15) >> specular_ramp_shift : s;
+}
+
+// The specular term ks * s of one light added to acc, s = specular_lookup_signed(spec, t) with t =
+// half_dot_t20 (add_light's, gated by its d; light_sum_linear's, whose gate is open).
 template <class Spec>
-Q3D_SHADE_HOT constexpr void add_specular(rgb_intensity& acc, std::int32_t t, const std::uint32_t* ks, const Spec& spec) {
-    const std::uint32_t s = specular_lookup_signed(spec, t);
+Q3D_SHADE_HOT constexpr void add_specular(rgb_intensity& acc, std::int32_t t, const std::uint32_t* ks, const Spec& spec,
+                                          std::uint32_t d15 = specular_ramp_d15) {
+    const std::uint32_t s = gated_specular(specular_lookup_signed(spec, t), d15);
     acc.r += (ks[0] * s) >> 7;
     acc.g += (ks[1] * s) >> 7;
     acc.b += (ks[2] * s) >> 7;
@@ -113,14 +145,15 @@ Q3D_SHADE_HOT constexpr void add_specular(rgb_intensity& acc, std::int32_t t, co
 // each on the M0). Where N.L <= 0 nothing is added: d = max(0, round(N.L)) is 0 and the specular gate
 // (N.L > 0) is closed, so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
 // rounding shift is (v + 2^12) >> 13 = shr_round32(v, 13), no overflow for |v| <= 3 * 2^28) and
-// t = max(0, round(N.H / 2^8)) in 2^-20 units for specular_lookup, saturated at 2^20. Both dot
-// products come first, so the normal is dead before the sums are touched (fewer live registers).
+// t = half_dot_t20(n, h) in 2^-20 units for specular_lookup (read as max(0, t), saturated at 2^20),
+// its term ramped in by gated_specular while d < 1/16. Both products come first, so the normal is
+// dead before the sums are touched (fewer live registers).
 template <bool Specular, class Spec>
 Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, unit_i32 n, unit_i32 l, unit_i32 h, const std::uint32_t* kd,
                                        const std::uint32_t* ks, const Spec& spec) {
     const std::int32_t ndl = dot_i32(n, l);
     std::int32_t t = 0;
-    if constexpr (Specular) t = (dot_i32(n, h) + 128) >> 8;
+    if constexpr (Specular) t = half_dot_t20(n, h);
     if (ndl <= 0) return;
     std::uint32_t d = static_cast<std::uint32_t>(ndl + 4096) >> 13;
     if ((d >> 15) != 0) d = 32768u;  // d >= 32768: min(32768, d)
@@ -133,7 +166,7 @@ Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, unit_i32 n, unit_i32 
         (void)spec;
         (void)t;
     } else {
-        add_specular(acc, t, ks, spec);
+        add_specular(acc, t, ks, spec, d);
     }
 }
 

@@ -4,10 +4,13 @@
 //   - Everything is in view space: the camera sits at the origin looking down -z, +y up, so the
 //     direction towards an infinitely distant viewer is +z.
 //   - Colours are 8-bit per channel (rgb8); 255 means 1.0. A channel's light intensity is
-//       I = Ma*A + sum over lights of  Md*C * max(0, N.L)  +  Ms*C * max(0, N.H)^n   [Blinn-Phong]
+//       I = Ma*A + sum over lights of  Md*C * max(0, N.L)  +  Ms*C * g(N.L) * max(0, N.H)^n   [Blinn-Phong]
 //     with M* the material colours, A the ambient light, C a light's colour, N the unit surface
 //     normal, L the unit vector towards the light, H = normalize(L + V) the half vector, V the unit
 //     vector towards the viewer and n the shininess. No attenuation. The sum saturates at 255.
+//     g = clamp(16 N.L, 0, 1) is the specular gate: no highlight on the unlit side, opened over
+//     0 < N.L < 1/16 rather than at N.L = 0 at once (a step there would turn a rounding of N.L into
+//     a jump of up to 64 LSB at low shininess; shade/evaluate.hpp gated_specular).
 //   - Blinn's N.H, not Phong's R.V: with directional lights and a viewer at infinity H is constant per
 //     light for a whole draw, so a pixel needs only dot products (R depends on N and would need a
 //     reflection per pixel and light). The double reference (host_sim/reference) uses the same formula.
@@ -78,6 +81,11 @@ inline constexpr unsigned feature_two_sided = 8u;
 // light lights all over, whose exact evaluations then take the diffuse sum as one 3x3 product
 // (linear_diffuse.hpp).
 inline constexpr unsigned feature_linear_diffuse = 16u;
+
+// The specular gate's ramp: g = clamp(N.L / 2^-4, 0, 1), its end in the formats that use it.
+inline constexpr std::uint32_t specular_ramp_shift = 11;                       // 1/16 = 2^11 in 1.15
+inline constexpr std::uint32_t specular_ramp_d15 = 1u << specular_ramp_shift;  // N.L = 1/16 in 1.15
+inline constexpr std::int32_t specular_ramp_q14 = 1 << 10;                     // N.L = 1/16 in q14 units
 
 // Whether kernels of these features need the view-space position as a varying.
 [[nodiscard]] constexpr bool needs_position(unsigned features) {

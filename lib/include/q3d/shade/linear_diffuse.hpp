@@ -82,20 +82,23 @@ template <int MaxLights>
 }
 
 // Whether every directional light lights every covered pixel of the triangle whose rasterized vertex
-// normals (q2_14 raws) are n[0..2]: N.L >= 2^17 (2^-11 of 2^28) at each vertex. A pixel's
-// interpolated normal N is a convex combination of those, so N.L >= 2^17 too, up to the planes'
-// error: below 0.1 raw units per component (plane32.hpp: 1.126 + 0.626 d units of 2^-16, d < 2^13
-// pixels), 0.17 in length, which turns N by at most 0.17 / |N| rad (|N| in raw units). N's angle
-// to the terminator is at least asin(2^17 / (2^14 |N|)) >= 8 / |N| rad (|L| = 2^14, |N| <= 16386),
-// so at least 7.8 / |N| >= 2^-11.04 rad remain; unit_of's rounding and normalize_n's turn it by at
-// most 2^-12.6 rad more. So the computed N.L stays positive: the max(0, .) and the specular gate
-// never act. tests/shade/test_linear_diffuse.cpp checks it at the margin with short normals.
+// normals (q2_14 raws) are n[0..2] past the specular gate's ramp: N.L >= lit_margin = 2^24 + 2^18
+// (1/16 + 2^-10 of 2^28) at each vertex. A pixel's interpolated normal N is a convex combination of
+// those, so N.L >= lit_margin too, up to the planes' error: below 0.1 raw units per component
+// (plane32.hpp: 1.126 + 0.626 d units of 2^-16, d < 2^13 pixels), 0.17 in length, which turns N by
+// at most 0.17 / |N| rad (|N| in raw units). The unit normal's N.L is then at least
+// lit_margin / (2^14 |N|) - 0.17 / |N| >= 1/16 + 2^-10 - 2^-16.6 (|L| = 2^14, |N| <= 16386; a shorter
+// N only raises it), and unit_of's rounding and normalize_n's lower it by at most 2^-12.6 more, so
+// the rounded d = N.L in 1.15 stays >= 2^11 + 22: the max(0, .) never acts and the gate is open
+// (gated_specular). tests/shade/test_linear_diffuse.cpp checks it at the margin with short normals.
+inline constexpr std::int32_t linear_lit_margin = (1 << 24) + (1 << 18);
+
 template <int MaxLights>
 [[nodiscard]] constexpr bool lit_everywhere(const lighting<MaxLights>& lt, const std::int32_t (*n)[3]) {
     for (int i = 0; i < lt.dir_count; ++i) {
         const vec3_n& l = lt.dir[i].l;
         for (int j = 0; j < 3; ++j)
-            if (l.x.raw() * n[j][0] + l.y.raw() * n[j][1] + l.z.raw() * n[j][2] < (1 << 17)) return false;
+            if (l.x.raw() * n[j][0] + l.y.raw() * n[j][1] + l.z.raw() * n[j][2] < linear_lit_margin) return false;
     }
     return true;
 }
@@ -116,8 +119,8 @@ template <unsigned Features, int MaxLights>
     rgb_intensity acc{pl.start[0] + diffuse(ll.m[0]), pl.start[1] + diffuse(ll.m[1]), pl.start[2] + diffuse(ll.m[2])};
     if constexpr ((Features & feature_specular) != 0) {
         const int count = pl.dir_count < MaxLights ? pl.dir_count : MaxLights;
-        for (int i = 0; i < count; ++i)  // add_light's specular term, t = round(N.H / 2^8)
-            detail::add_specular(acc, (detail::dot_i32(n, pl.dir[i].h) + 128) >> 8, pl.dir[i].ks, pl.spec);
+        for (int i = 0; i < count; ++i)  // add_light's specular term, its gate open (lit_everywhere)
+            detail::add_specular(acc, detail::half_dot_t20(n, pl.dir[i].h), pl.dir[i].ks, pl.spec);
     }
     return acc;
 }
