@@ -7,6 +7,7 @@
 #   q3d_shade_adaptive_whole  level (a)'s quick tests against the full bound they stand in for
 #   q3d_shade_linear_diffuse  the 3x3 diffuse form of several directional lights against the per-light form
 #   q3d_shade_scenes     the issue's targets on sphere, torus, teapot, bunny vs the double reference
+#   q3d_shade_rows       the combined method along screen rows: k = 0 == phong, k > 0 vs the reference, bands
 #   q3d_shade_accuracy_sweep every built-in scene at 3 sizes x 6 shininesses x 2 light sets: phong <= 1 LSB,
 #                        adaptive <= budget + 1
 #   q3d_shade_scene_slack the level (a) bound's slack per triangle of those scenes (issue 10)
@@ -18,6 +19,9 @@ endforeach()
 if(TARGET q3d_host)
   q3d_test(q3d_shade_scenes test_scenes.cpp)
   target_link_libraries(q3d_shade_scenes PRIVATE q3d_host)
+  q3d_test(q3d_shade_rows test_rows.cpp)
+  target_link_libraries(q3d_shade_rows PRIVATE q3d_host)
+  q3d_warnings(q3d_shade_rows)
   q3d_test(q3d_shade_accuracy_sweep test_accuracy_sweep.cpp)
   target_link_libraries(q3d_shade_accuracy_sweep PRIVATE q3d_host)
   q3d_warnings(q3d_shade_accuracy_sweep)

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "shade_test_util.hpp"
 
@@ -161,6 +163,49 @@ TEST(ShadeLighting, ShininessExtremesAgainstDouble) {
         std::printf("shininess %4d: max |lib - double| = %.3f LSB\n", n, worst);
         EXPECT_LE(worst, 0.1) << "shininess " << n;
     }
+}
+
+// half_dot_t20 against the exact N.H of the unit vectors that the kernels' normalisation rounds
+// (unit_of from 2^28-scale vectors, as an interpolated normal and a setup H arrive): near the peak
+// (t >= 1 - 1/64) 1 - |n - h|^2 / 2 errs in proportion to |n - h|, the rounded dot product by the
+// q2_14 lengths' errors whatever the angle. Measured maxima printed; the bounds are those plus ~10 %.
+TEST(ShadeLighting, HalfDotNearThePeakIsExactToFirstOrder) {
+    std::mt19937 rng(shade_test::seed("ShadeLighting.HalfDotNearThePeakIsExactToFirstOrder"));
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> angle(0.0, 0.18);
+    double worst_near = 0, worst_dot = 0, worst_far = 0;
+    for (int i = 0; i < 200000; ++i) {
+        double w[3] = {g(rng), g(rng), g(rng)}, a[3] = {g(rng), g(rng), g(rng)};
+        const double wl = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        for (double& c : w) c /= wl;
+        const double aw = a[0] * w[0] + a[1] * w[1] + a[2] * w[2];
+        for (int c = 0; c < 3; ++c) a[c] -= aw * w[c];
+        const double al = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        const double th = i % 4 == 0 ? angle(rng) * 10.0 : angle(rng);  // a quarter far from the peak
+        double u[3];
+        for (int c = 0; c < 3; ++c) u[c] = std::cos(th) * w[c] + std::sin(th) * a[c] / al;
+        auto rounded = [](const double* v) {
+            return shade::detail::unit_of_i32(std::int32_t(std::lround(v[0] * (1 << 28))),
+                                              std::int32_t(std::lround(v[1] * (1 << 28))),
+                                              std::int32_t(std::lround(v[2] * (1 << 28))));
+        };
+        const q3d::detail::unit_i32 n = rounded(u), h = rounded(w);
+        const double exact = std::cos(th) * double(1 << 20);
+        const std::int32_t t = shade::detail::half_dot_t20(n, h);
+        const double err = std::fabs(t - exact);
+        const double dot = std::fabs(((shade::detail::dot_i32(n, h) + 128) >> 8) - exact);
+        if (t >= shade::detail::near_highlight_t20) {
+            worst_near = std::max(worst_near, err);
+            worst_dot = std::max(worst_dot, dot);
+        } else {
+            worst_far = std::max(worst_far, err);
+        }
+    }
+    std::printf("half_dot_t20 error (2^-20 units): near the peak %.2f (the dot product there %.2f), elsewhere %.2f\n",
+                worst_near, worst_dot, worst_far);
+    EXPECT_LE(worst_near, 24.0);  // measured 21.0 (the rounded dot product: 129.5)
+    EXPECT_LE(worst_far, 135.0);  // measured 119.7
+    EXPECT_LT(worst_near * 4, worst_dot);
 }
 
 // Many lights: the sum saturates at 255 and never wraps.
@@ -363,7 +408,7 @@ TEST(ShadeLighting, PackBiasedMatchesPack) {
 
 namespace {
 // The per-point formula of directional lights written plainly: every light's terms added, t = N.H
-// rounded (1 - |N - H|^2 / 2 from t >= 1 - 1/64), the specular gate as a factor (16 N.L below 1/16),
+// rounded (1 - |N - H|^2 / 2 from t >= 1 - 16 / n when n >= 128), the specular gate as a factor (16 N.L below 1/16),
 // the rounding shifts as shr_round32. The reference light_at and the fast path must both equal.
 std::int32_t shr_round_reference(std::int32_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
 template <unsigned F, int N>
@@ -386,7 +431,8 @@ rgb_intensity light_at_reference(const lighting<N>& lt, const specular_table& sp
         acc.b += (t.kd[2] * d) >> 7;
         if constexpr ((F & feature_specular) != 0) {
             std::int32_t t20 = shr_round_reference(dot(n, t.h), 8);
-            if (t20 >= (1 << 20) - (1 << 14)) {
+            const std::uint32_t n_exp = spec.exponent();  // the near-peak form from 1 - 16 / n, n >= 128
+            if (n_exp >= 128 && t20 >= (1 << 20) - std::int32_t((1u << 24) / n_exp)) {
                 const std::int32_t dx = n.x.raw() - t.h.x.raw(), dy = n.y.raw() - t.h.y.raw(), dz = n.z.raw() - t.h.z.raw();
                 t20 = (1 << 20) - shr_round_reference(dx * dx + dy * dy + dz * dz, 9);
             }

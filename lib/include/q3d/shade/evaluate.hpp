@@ -61,8 +61,9 @@ using q3d::detail::unit_i32;
 // shr_round32(v, s) and cannot overflow (|v >> (s - 1)| < 2^16). normalize_n's clamp to +-32767
 // only acts when rounding carries the largest component to 2^15, i.e. when m >> (s - 1) >= 65535
 // (m, the OR of the |c|, bounds every |c| and rounding is monotone): only then is it applied.
-// unit_of_i32 gives the components as int32 (the per-pixel form), unit_of as q2_14.
-[[nodiscard]] Q3D_SHADE_HOT unit_i32 unit_of_i32(std::int32_t x, std::int32_t y, std::int32_t z) {
+// unit_of_i32 gives the components as int32 (the per-pixel form), unit_of as q2_14; fit15 the
+// shifted vector before normalize_n (|c| <= 32767: what the rows pass stores, rows.hpp).
+[[nodiscard]] Q3D_SHADE_HOT unit_i32 fit15(std::int32_t x, std::int32_t y, std::int32_t z) {
     const std::uint32_t m = abs_u32(x) | abs_u32(y) | abs_u32(z);
     const int s = bit_length32(m) - 15;  // bit length above 15
     if (s > 0) {  // else |c| < 2^15 already: no shift, no clamp
@@ -76,7 +77,12 @@ using q3d::detail::unit_i32;
             z = clamp_i32(z, -32767, 32767);
         }
     }
-    return q3d::detail::normalize_n_i32(x, y, z);
+    return {x, y, z};
+}
+
+[[nodiscard]] Q3D_SHADE_HOT unit_i32 unit_of_i32(std::int32_t x, std::int32_t y, std::int32_t z) {
+    const unit_i32 f = fit15(x, y, z);
+    return q3d::detail::normalize_n_i32(f.x, f.y, f.z);
 }
 
 [[nodiscard]] Q3D_SHADE_HOT vec3_n unit_of(std::int32_t x, std::int32_t y, std::int32_t z) {
@@ -100,24 +106,25 @@ using q3d::detail::unit_i32;
 }
 
 // N.H of the unit normal n and the unit half vector h (q2_14 raws) in 2^-20 units, for
-// specular_lookup. Away from the highlight it is the exact 2.28 dot product rounded. Near it
-// (t >= 1 - 1/64, where t^n's slope n t^(n-1) amplifies any error of t) it is 1 - |n - h|^2 / 2
-// instead: for unit vectors the two are equal, but n and h are each within 1 LSB of unit length and
-// the dot product carries their length errors a + b into t whole, which at n = 1024 is ~8 LSB of a
-// channel, while in |n - h|^2 / 2 they cancel to first order and only the direction errors e remain,
-// weighted by |n - h| (t' - t = (n - h).e + |e|^2 / 2): the smaller the closer to the peak, where
-// the slope is largest. Exact integer arithmetic: |n - h| < 0.19 there (|n - h|^2 = 2 - 2 t), each
-// component below 2^12 raw, the sum of squares below 2^26; rounded to 2^-20 (half up). At the
-// switch both forms are within their error of N.H, so the step between them is within that too.
+// specular_lookup. Away from the highlight it is the exact 2.28 dot product rounded. From t >= near
+// on (specular_reader::near: 1 - t < 16 / n for n >= 128, where t^n's slope n t^(n-1) amplifies any
+// error of t) it is 1 - |n - h|^2 / 2 instead: for unit vectors the two are equal, but n and h are
+// each within 1 LSB of unit length and the dot product carries their length errors a + b into t
+// whole, which at n = 1024 is ~8 LSB of a channel, while in |n - h|^2 / 2 they cancel to first
+// order and only the direction errors e remain, weighted by |n - h| (t' - t = (n - h).e + |e|^2 / 2):
+// the smaller the closer to the peak, where the slope is largest. Exact integer arithmetic: |n - h|
+// <= 0.5 there (|n - h|^2 = 2 - 2 t, 1 - t <= 1/8), each component below 2^13 raw, the sum of squares
+// below 2^28; rounded to 2^-20 (half up). At the switch both forms are within their error of N.H,
+// so the step between them is within that too.
 // Cost: one compare away from the highlight; 3 subtractions, 3 products and 4 operations near it.
-inline constexpr std::int32_t near_highlight_t20 = (1 << 20) - (1 << 14);  // t >= 1 - 1/64
+inline constexpr std::int32_t near_highlight_t20 = (1 << 20) - (1 << 14);  // 1 - 1/64: n = 1024's start
 
-[[nodiscard]] Q3D_SHADE_HOT constexpr std::int32_t half_dot_t20(unit_i32 n, unit_i32 h) {
+[[nodiscard]] Q3D_SHADE_HOT constexpr std::int32_t half_dot_t20(unit_i32 n, unit_i32 h,
+                                                                std::int32_t near = near_highlight_t20) {
     const std::int32_t t = (dot_i32(n, h) + 128) >> 8;
-    if (t < near_highlight_t20) return t;
+    if (t < near) return t;
     const std::int32_t dx = n.x - h.x, dy = n.y - h.y, dz = n.z - h.z;
-    const std::int32_t d2 = dx * dx + dy * dy + dz * dz;  // |n - h|^2, 2^-28; 1 - t = d2 / 2 in 2^-29
-    return (1 << 20) - ((d2 + 256) >> 9);
+    return (1 << 20) - ((dx * dx + dy * dy + dz * dz + 256) >> 9);  // |n - h|^2 / 2 in 2^-29
 }
 
 // The specular gate: no highlight on the unlit side (N.L <= 0), opened gradually over
@@ -141,6 +148,24 @@ Q3D_SHADE_HOT constexpr void add_specular(rgb_intensity& acc, std::int32_t t, co
     acc.b += (ks[2] * s) >> 7;
 }
 
+// kd d and ks s added to acc, s = t^n from the table, ramped by gated_specular where `ramp`.
+template <bool Specular, class Spec>
+Q3D_SHADE_HOT constexpr void add_terms(rgb_intensity& acc, std::uint32_t d, std::int32_t t, const std::uint32_t* kd,
+                                       const std::uint32_t* ks, const Spec& spec, bool ramp) {
+    acc.r += (kd[0] * d) >> 7;
+    acc.g += (kd[1] * d) >> 7;
+    acc.b += (kd[2] * d) >> 7;
+    if constexpr (Specular) {
+        if (ramp) add_specular(acc, t, ks, spec, d);
+        else add_specular(acc, t, ks, spec);
+    } else {
+        (void)t;
+        (void)ks;
+        (void)spec;
+        (void)ramp;
+    }
+}
+
 // One light's terms added to acc (forced inline: out of line its vectors go through memory, a memcpy
 // each on the M0). Where N.L <= 0 nothing is added: d = max(0, round(N.L)) is 0 and the specular gate
 // (N.L > 0) is closed, so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
@@ -153,21 +178,17 @@ Q3D_SHADE_HOT constexpr void add_light(rgb_intensity& acc, unit_i32 n, unit_i32 
                                        const std::uint32_t* ks, const Spec& spec) {
     const std::int32_t ndl = dot_i32(n, l);
     std::int32_t t = 0;
-    if constexpr (Specular) t = half_dot_t20(n, h);
-    if (ndl <= 0) return;
-    std::uint32_t d = static_cast<std::uint32_t>(ndl + 4096) >> 13;
-    if ((d >> 15) != 0) d = 32768u;  // d >= 32768: min(32768, d)
-    acc.r += (kd[0] * d) >> 7;
-    acc.g += (kd[1] * d) >> 7;
-    acc.b += (kd[2] * d) >> 7;
-    if constexpr (!Specular) {
-        (void)h;
-        (void)ks;
-        (void)spec;
-        (void)t;
-    } else {
-        add_specular(acc, t, ks, spec, d);
+    if constexpr (Specular) t = half_dot_t20(n, h, spec.near);
+    const std::int32_t u = ndl + 4096;  // d = u >> 13
+    if (u < std::int32_t(specular_ramp_d15 << 13)) {  // d < 1/16: unlit, or inside the gate's ramp
+        if (u < 8192) return;                          // d = 0: nothing to add
+        add_terms<Specular>(acc, static_cast<std::uint32_t>(u) >> 13, t, kd, ks, spec, true);
+        return;
     }
+    std::uint32_t d = static_cast<std::uint32_t>(u) >> 13;
+    if ((d >> 15) != 0) d = 32768u;  // d >= 32768: min(32768, d)
+    add_terms<Specular>(acc, d, t, kd, ks, spec, false);
+    (void)h;
 }
 
 template <unsigned Features>

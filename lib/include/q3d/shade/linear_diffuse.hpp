@@ -120,7 +120,7 @@ template <unsigned Features, int MaxLights>
     if constexpr ((Features & feature_specular) != 0) {
         const int count = pl.dir_count < MaxLights ? pl.dir_count : MaxLights;
         for (int i = 0; i < count; ++i)  // add_light's specular term, its gate open (lit_everywhere)
-            detail::add_specular(acc, detail::half_dot_t20(n, pl.dir[i].h), pl.dir[i].ks, pl.spec);
+            detail::add_specular(acc, detail::half_dot_t20(n, pl.dir[i].h, pl.spec.near), pl.dir[i].ks, pl.spec);
     }
     return acc;
 }

@@ -25,17 +25,30 @@ struct no_specular {};
 inline constexpr int min_specular_bits = 5;
 inline constexpr int max_specular_bits = 15;
 
+// Where N.H (2^-20 units) is taken from 1 - |N - H|^2 / 2 rather than the dot product
+// (evaluate.hpp half_dot_t20): 1 - t < 16 / n from n = 128 on, at most 1/8, where the dot product's
+// error n t^(n-1) dt would show (n = 256: 2 LSB, n = 1024: 8 LSB); below n = 128 never (the dot
+// product is within 0.1 LSB there: tests/shade ShininessExtremesAgainstDouble), so those draws pay
+// one compare.
+[[nodiscard]] constexpr std::int32_t near_peak_t20_for(std::uint32_t n) {
+    if (n < 128) return INT32_MAX;
+    const std::uint32_t band = (1u << 24) / n;  // 16 / n in 2^-20 units, <= 2^17
+    return (1 << 20) - static_cast<std::int32_t>(band);
+}
+
 // What the per-pixel lookup reads of a table, computed once per draw (specular_reader): the entries,
-// the shift s = 20 - bits, the fraction mask 2^s - 1 and the rounding half 2^(s-1). Plain 32-bit
-// fields: the kernels' loops load each with one instruction, and none of them is recomputed per pixel.
+// the shift s = 20 - bits, the fraction mask 2^s - 1, the rounding half 2^(s-1) and where the
+// near-peak form of N.H starts. Plain 32-bit fields: the kernels' loops load each with one
+// instruction, and none of them is recomputed per pixel.
 struct specular_reader {
     const std::uint16_t* e = nullptr;
     std::uint32_t shift = 0, mask = 0, half = 0, top = 0;  // top = 2^bits, the last entry's index
+    std::int32_t near = INT32_MAX;                         // near_peak_t20_for(n)
 };
 
 [[nodiscard]] constexpr specular_reader reader_of(const specular_table& tab) {
     const std::uint32_t s = static_cast<std::uint32_t>(20 - tab.bits());
-    return {tab.entries(), s, (1u << s) - 1u, (1u << s) >> 1, 1u << tab.bits()};
+    return {tab.entries(), s, (1u << s) - 1u, (1u << s) >> 1, 1u << tab.bits(), near_peak_t20_for(tab.exponent())};
 }
 
 // t^n in 1.15 (0..32768) for a signed t in 2^-20 units, read as max(0, t) (above 2^20: saturated).
