@@ -146,7 +146,7 @@ const bool registered = [] {
     const char* fixed = std::getenv("Q3D_BENCH_ITERATIONS");
     const long iterations = fixed != nullptr ? std::strtol(fixed, nullptr, 10) : 0;
     // frame/: the standard scene (directional + point light); dirframe/: one directional light only
-    // (the issue 10 targets' scene, where adaptive's level (a) applies).
+    // (adaptive's accuracy targets' scene, where its level (a) applies).
     // localframe/: the directional light with a local viewer (V and H per evaluated point).
     scene_params dir_only;
     dir_only.point_light = false;

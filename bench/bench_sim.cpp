@@ -1,5 +1,5 @@
 // bench/bench_sim.cpp - the host simulator's mesh path: loading (parse + fit + normals) and scene
-// building (host-only work: how long q3d-sim takes to get a mesh ready), and the issue-9 frame: a
+// building (host-only work: how long q3d-sim takes to get a mesh ready), and the firmware frame: a
 // simulator scene drawn through lib/ the way firmware draws it (240x240 RGB565 + 16-bit depth, one
 // directional light, viewer at infinity, shininess 32), as a full frame and in 8- and 16-line bands.
 //
@@ -88,7 +88,7 @@ BENCHMARK_CAPTURE(BM_scene, teapot, "teapot");
 BENCHMARK_CAPTURE(BM_scene, sphere, "sphere");
 BENCHMARK_CAPTURE(BM_scene, fan, "fan");
 
-// The issue-9 frame's lib/ buffers: frame vertices per varying count and the band lists
+// The firmware frame's lib/ buffers: frame vertices per varying count and the band lists
 // (band_frame.hpp), sized for one mesh and band height.
 struct frame_memory {
     std::vector<frame_vertex<0>> v0;

@@ -32,7 +32,7 @@ namespace m0bench {
 namespace {
 
 constexpr int pixel_count = frame_width * frame_height;
-// The three standard scenes and the 80-face icosphere (large triangles, issue 10's last scene).
+// The three standard scenes and the 80-face icosphere (large triangles).
 constexpr const char* scene_names[] = {"bunny", "teapot", "sphere", "icosphere"};
 constexpr const q3d::mesh* scene_meshes[] = {&m0_bunny, &m0_teapot, &m0_sphere, &m0_icosphere};
 constexpr int scene_count = 4;
@@ -144,7 +144,7 @@ bool run_row(const row& r) {
     return res.status == q3d::status::ok;
 }
 
-// The rows of one mode and scene: full frame first, with the trade rows of issue 10 in order when
+// The rows of one mode and scene: full frame first, with the accuracy-for-speed trade rows in order when
 // M0_BENCH_TRADE_ROWS (combined k = 1..6, adaptive 0.5 .. 8 LSB), then bands at the standard settings
 // (combined k = 3, adaptive 1 and 4 LSB).
 bool run_mode(int s, mode m) {

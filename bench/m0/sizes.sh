@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # sizes.sh OUT: the firmware size table (markdown) from a finished m0-bench run in OUT (build/m0-bench):
-# code bytes per cortex-m0 program (code_bytes.sh) against issue 12's targets, the RAM of its bunny rows
-# split into buffers, vertex cache, other static RAM and measured stack, and, for every program over its
-# target, the largest symbols (arm-none-eabi-nm --size-sort).
+# code bytes per cortex-m0 program (code_bytes.sh) against its target (the programs list below), the
+# RAM of its bunny rows split into buffers, vertex cache, other static RAM and measured stack, and, for
+# every program over its target, the largest symbols (arm-none-eabi-nm --size-sort).
 set -euo pipefail
 out=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

@@ -27,7 +27,7 @@ const char* examples =
     "examples:\n"
     "  q3d-sim tradeoff --out-dir out\n"
     "  q3d-sim tradeoff --scenes sphere,teapot --frames 5 --shininess 128 --out-dir out128\n"
-    "  q3d-sim tradeoff --no-point-light --out-dir out-dir   (one directional light: the trade issue's setup)\n";
+    "  q3d-sim tradeoff --no-point-light --out-dir out-dir   (one directional light, no point light)\n";
 
 std::vector<std::string> split_commas(const std::string& s) {
     std::vector<std::string> out;

@@ -37,7 +37,7 @@ struct tradeoff_row {
 bool measure_mode(const scene_setup& s, const tradeoff_mode& m, int frames, const image_rgb& reference,
                   tradeoff_row& out, std::string& err);
 
-// The csv header and one line (no newline) in the format the issue fixes.
+// The csv header and one line (no newline); the columns are fixed (tests and scripts read them).
 const char* tradeoff_csv_header();
 std::string tradeoff_csv_line(const tradeoff_row& r);
 

@@ -23,7 +23,7 @@ for preset in aarch64 armhf; do
         echo "cross: $preset DIFFERS from x86-64"; status=1
     fi
 done
-# The Linux port and q3d-pi (issue 11): built for aarch64 and armhf against the multiarch libgpiod (and
+# The Linux port and q3d-pi: built for aarch64 and armhf against the multiarch libgpiod (and
 # the 2.2.4 test copy beside the repo when there), port tests under qemu-user, and the --dry-run glass of
 # three frames bit-identical to x86-64's.
 pi_targets=(q3d-pi q3d_panel_linux q3d_panel_gpio_v1 q3d_panel_driver)

@@ -1,4 +1,4 @@
-// libFuzzer entry for the public draw calls (issue 12 item 1): fuzzed meshes (positions, indices,
+// libFuzzer entry for the public draw calls: fuzzed meshes (positions, indices,
 // normals, scale), transforms (the scene's framing from fuzzed camera values, or raw fuzzed matrices),
 // configs (viewport, clip, sub_bits, cull, mode, k, budget, features), lights and materials, and
 // target and depth-buffer sizes, origins and strides, drawn through q3d/scene.hpp and shade/draw.hpp

@@ -65,7 +65,7 @@ TEST(Pow, FullTableIsExactlyRounded) {
 }
 
 // Interpolation error stays under h^2/8 * max f'' + 1 LSB (f = t^n, h = 2^-bits), for every n;
-// and method.md's figures: 2^8 entries, n = 128: ~6/255; 2^10 entries: ~0.46/255.
+// docs/fixed-point.md's figures: 2^8 entries, n = 128: ~6/255; 2^10 entries: ~0.46/255.
 TEST(Pow, TableExhaustive) {
     for (int bits : {8, 10}) {
         for (std::uint32_t n = 1; n <= 256; ++n) {

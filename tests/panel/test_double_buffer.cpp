@@ -1,4 +1,4 @@
-// Double-buffered bands over the asynchronous bus contract (issue 12 item 4): a mock DMA bus records
+// Double-buffered bands over the asynchronous bus contract: a mock DMA bus records
 // that band n+1 was drawn while band n was in flight, that no buffer changed while on the wire, and that
 // the bytes on the wire are exactly those of the synchronous path (whole bands and partial updates).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Misuse never corrupts memory (shade/draw_checks.hpp, issue 12 item 1): a draw clips to its target and
+// Misuse never corrupts memory (shade/draw_checks.hpp): a draw clips to its target and
 // depth buffer whatever cfg.raster.clip says, an unset clip is the whole target, and a kernel missing a
 // feature the lighting needs, disagreeing position units, a null depth buffer or an unbuilt t^n table
 // are statuses. Buffers carry canaries on both sides.
@@ -56,7 +56,7 @@ std::vector<std::uint16_t> full_rows(fixture& f, int y0, int rows) {
     return out;
 }
 
-// Issue 12: "a band framebuffer (240x8) drawn with the frame's clip (0,0,240,240) writes out of bounds".
+// A band framebuffer (240x8) drawn with the frame's clip (0,0,240,240) must not write out of bounds.
 TEST(DrawSafety, BandDrawnWithTheFrameClipStaysInTheBand) {
     fixture f;
     f.sc.cfg.raster.clip = q3d::rect{0, 0, 240, 240};

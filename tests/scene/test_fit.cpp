@@ -171,7 +171,7 @@ void tool_fit(const std::vector<double>& obj, const std::uint16_t* idx, std::uin
     out.m.scale = q16_16::from_raw(s > 2147483647.0 ? 2147483647 : (s < 1 ? 1 : static_cast<std::int32_t>(s)));
 }
 
-// Issue 13 item 2: the same mesh in units from 1e-6 to 1e6 gives the same image, pixel for pixel.
+// The same mesh in units from 1e-6 to 1e6 gives the same image, pixel for pixel.
 TEST(Fit, SameImageAtEveryUnit) {
     static std::int16_t pos[3 * 162];
     static std::uint16_t idx[3 * 320];

@@ -1,4 +1,4 @@
-# Shading tests (issue 4). Lib-level tests need only q3d; the scene-level ones (targets against the
+# Shading tests. Lib-level tests need only q3d; the scene-level ones (targets against the
 # double reference, bands, formats, views) need the host library.
 #   q3d_shade_lighting   the formula at single points: extremes, saturation, the specular table
 #   q3d_shade_kernels    span kernels: k = 0 == phong, drift on the longest span, short spans, depth
@@ -6,8 +6,8 @@
 #   q3d_shade_adaptive_arith  the bound's integer helpers (sat_mul, approx_sqrt64, ...) against references
 #   q3d_shade_adaptive_whole  level (a)'s quick tests against the full bound they stand in for
 #   q3d_shade_linear_diffuse  the 3x3 diffuse form of several directional lights against the per-light form
-#   q3d_shade_scenes     the issue's targets on sphere, torus, teapot, bunny vs the double reference
-#   q3d_shade_scene_slack the level (a) bound's slack per triangle of those scenes (issue 10)
+#   q3d_shade_scenes     the accuracy targets on sphere, torus, teapot, bunny vs the double reference
+#   q3d_shade_scene_slack the level (a) bound's slack per triangle of those scenes
 # Random sweeps print their seed; Q3D_SEED=N replays one.
 foreach(what lighting kernels adaptive adaptive_arith adaptive_whole linear_diffuse)
   q3d_test(q3d_shade_${what} test_${what}.cpp)
@@ -30,6 +30,6 @@ add_test(NAME q3d_shade_gouraud_links_no_phong
          COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:q3d_shade_gouraud_only> -DNM=${CMAKE_NM}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_phong.cmake)
 
-# The two-sided lighting feature bit (issue 13).
+# The two-sided lighting feature bit.
 q3d_test(q3d_shade_two_sided test_two_sided.cpp)
 q3d_warnings(q3d_shade_two_sided)

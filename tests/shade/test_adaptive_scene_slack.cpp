@@ -1,5 +1,5 @@
 // tests/shade/test_adaptive_scene_slack.cpp - the slack of adaptive's level (a) bound on the standard
-// scenes (issue 10 item 2): per visible triangle of sphere, torus, teapot and bunny (240x240, one
+// scenes: per visible triangle of sphere, torus, teapot and bunny (240x240, one
 // directional light, viewer at infinity, n = 32), the predicted error of interpolating the whole
 // triangle (the least of whole_triangle_error and the quick tests' level_error, as the shader decides)
 // against the error observed when it is drawn that way.

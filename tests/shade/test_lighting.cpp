@@ -361,8 +361,8 @@ TEST(ShadeLighting, PackBiasedMatchesPack) {
 }
 
 namespace {
-// The per-point formula of directional lights as evaluate.hpp wrote it before the per-draw
-// pixel_lighting (180164e): every light's terms added, the specular gate as a factor, the rounding
+// The per-point formula of directional lights written plainly, without the per-draw
+// pixel_lighting: every light's terms added, the specular gate as a factor, the rounding
 // shifts as shr_round32. The reference light_at and the fast path must both equal.
 std::int32_t shr_round_reference(std::int32_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
 template <unsigned F, int N>

@@ -1,7 +1,7 @@
-// The issue's targets on the standard scenes (sphere, torus, teapot, bunny; 240x240; one directional
-// + one point light; shininess 8, 32, 128; RGB888) against the double reference, plus whole-frame
-// properties: bands == full frame, pixel formats, k = 0 == phong, tiny / huge triangles, a point light
-// inside the mesh, the views.
+// The accuracy targets (phong within 2 LSB and 50 dB, adaptive 1 LSB within 3) on the standard scenes
+// (sphere, torus, teapot, bunny; 240x240; one directional + one point light; shininess 8, 32, 128;
+// RGB888) against the double reference, plus whole-frame properties: bands == full frame, pixel
+// formats, k = 0 == phong, tiny / huge triangles, a point light inside the mesh, the views.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -194,7 +194,7 @@ TEST(ShadeScenes, PointLightInsideTheMesh) {
     }
 }
 
-// Issue 10's accuracy targets on the standard scenes with one directional light, n = 32 (and with
+// Adaptive's accuracy targets on the standard scenes with one directional light, n = 32 (and with
 // the standard point light as well, and with a local viewer instead: the frozen triangles of
 // adaptive_freeze.hpp; and with the two fill lights: the 3x3 diffuse form), at 240x240, 320x240 and 480x320: adaptive 1 LSB within 2 LSB of the
 // reference, adaptive 4 LSB within 5 (the bound: budget + 1 against phong, phong <= 1).

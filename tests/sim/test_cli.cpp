@@ -198,7 +198,7 @@ TEST(SimCli, RenderWritesPngs) {
     EXPECT_TRUE(exists(scratch() + "/fill.png"));
 }
 
-// tradeoff with the issue's setup (one directional light, no point light) and with fill lights: its
+// tradeoff with one directional light and no point light, and with fill lights: its
 // csv keeps its header, one row per mode, and the lights change the scene (phong's error differs).
 TEST(SimCli, TradeoffTakesTheLights) {
     std::vector<std::string> phong_rows;
@@ -261,7 +261,7 @@ TEST(SimCli, AnimateWritesFramesAndASheet) {
     EXPECT_EQ(r.err.find('\r'), std::string::npos);  // no progress line when stderr is not a terminal
 }
 
-// Issue 13 item 6: errors that passed as success.
+// Errors that must not pass as success.
 TEST(SimCli, PngWriteFailuresFail) {
     for (const char* cmd : {"render --scene cube --size 16x16 -o /dev/full", "-o /dev/full --size 16x16",
                             "panel --pattern -o /dev/full"}) {
@@ -291,7 +291,7 @@ TEST(SimCli, OffsetFaultWithoutOffsetsSaysSo) {
     EXPECT_NE(r.err.find("no offset in rotation 0"), std::string::npos) << r.err;
 }
 
-// Issue 13 item 1: never a silent blank; the camera options.
+// Never a silent blank; the camera options.
 TEST(SimCli, BlankFramesAreExplained) {
     write_file(scratch() + "/side.obj", "v 0 -1 -1\nv 0 1 -1\nv 0 1 1\nv 0 -1 1\nf 1 2 3 4\n");
     const result edge = run("render --mesh side.obj --yaw 0 --pitch 0 --size 32x32 -o side.png");
@@ -310,7 +310,7 @@ TEST(SimCli, BlankFramesAreExplained) {
     EXPECT_EQ(cam.code, 0) << cam.err;
 }
 
-// Issue 13 item 4: the 18-bit panel gets 6 bits per channel.
+// The 18-bit panel gets 6 bits per channel.
 TEST(SimCli, Rgb666RendersAndTheIli9488GlassHasSixBits) {
     EXPECT_EQ(run("render --scene sphere --format rgb666 --size 32x32 -o s666.png").code, 0);
     const result r = run("panel --panel ili9488 --scene sphere -o g666.png");

@@ -68,7 +68,7 @@ bool randomize(scene_setup& s, std::mt19937& rng, bool local_viewer) {
                status::ok;
 }
 
-// The case of issue 13 item 3: eye (3000, 0, 5000), a sphere of radius 3000, gouraud with a point
+// A far, large scene: eye (3000, 0, 5000), a sphere of radius 3000, gouraud with a point
 // light; view_position saturates the far vertices to -(2^31 - 1) (UBSan: 1572864 - -2147483647).
 TEST(ExtremeScenes, FarVertexOppositeAPointLight) {
     host_mesh sphere;

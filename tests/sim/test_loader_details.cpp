@@ -1,5 +1,6 @@
-// tests/sim/test_loader_details.cpp - regression tests for the loader details of issue 13 item 7 and
-// the overflowing OBJ normals of item 6: each failed before its fix.
+// tests/sim/test_loader_details.cpp - regression tests for the loaders' details (Latin-1 names, CR-only
+// line ends, STL edge cases, reserved names, scale warnings) and for overflowing OBJ normals: each
+// failed before its fix.
 #include <gtest/gtest.h>
 
 #include <cmath>

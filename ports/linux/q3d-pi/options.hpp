@@ -1,4 +1,4 @@
-// ports/linux/q3d-pi/options.hpp - q3d-pi's command line (the option names are the contract).
+// ports/linux/q3d-pi/options.hpp - q3d-pi's command line (its options: docs/raspberry-pi.md).
 #pragma once
 #include <cstdint>
 #include <string>

@@ -53,7 +53,7 @@
 // work is the rasterizer's and the span shader's (32-bit only).
 // Stack: the clip polygons and projected vertices live on the stack: draw_indexed<2> takes 1240 bytes
 // on a Cortex-M0+ (arm-none-eabi-g++ -Os -fstack-usage), plus 400 for rasterize_triangle.
-// Measured (x86-64, callgrind): bench_sim's issue-9 frame and bench_geometry, docs/performance.md.
+// Measured (x86-64, callgrind): bench_sim's firmware frame and bench_geometry, docs/performance.md.
 #pragma once
 #include <cstdint>
 

@@ -11,8 +11,8 @@
 //   round((i / 2^bits)^n * 32768) computed once per draw with 64-bit setup arithmetic (Q.30 squaring,
 //   error < 2^-20 before the final rounding); lookup() interpolates linearly between entries with
 //   32-bit ops (one 16x16->32 multiply): PER-PIXEL safe. Error is the table's interpolation error,
-//   ~2^-2bits * n^2 / 8 (measured per n and bits in the doc: method.md's 6/255 at 256 entries and
-//   n = 128, 0.46/255 at 1024 entries). A default-constructed table is the identity t^1.
+//   ~2^-2bits * n^2 / 8 (measured per n and bits in docs/fixed-point.md: 6/255 at 256 entries
+//   and n = 128, 0.46/255 at 1024 entries). A default-constructed table is the identity t^1.
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // q3d/shade/adaptive_freeze.hpp - a cheaper evaluation for the adaptive kernel with point lights or a
-// local viewer: one L and one H per triangle, where the budget allows (issue 10, item 3).
+// local viewer: one L and one H per triangle, where the budget allows.
 //
 // With point lights or a local viewer the exact evaluation normalises L = P_light - P, V = -P and
 // H = L + V at every evaluated point: two or three normalisations on top of the normal's, most of

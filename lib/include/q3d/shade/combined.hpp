@@ -7,7 +7,7 @@
 // The normal at segment end i+1 is the one at end i plus dv << k: an accumulating addition, done in
 // modular uint32 exactly like the rasterizer's own v + i * dv, so it never drifts from it.
 //
-// The last, shorter segment (r = (n - 1) mod S pixels, decision 1 of method.md), a template choice:
+// The last, shorter segment (r = (n - 1) mod S pixels), a template choice:
 //   partial_segment::reciprocal (default)  the end value is evaluated exactly at the last pixel and
 //       the step is (I_last - I_start) / r, from math's recip32 (1/r to 2^-16 relative; the step is
 //       off by < 2^-16 * |I_last - I_start| per pixel): one evaluation at the true end, one recip32
