@@ -10,7 +10,8 @@
 #   ./build.sh cross                    aarch64, armhf, Cortex-M0/M4F builds run under qemu: bit-identical results
 #   ./build.sh pi [q3d-pi options]      build q3d-pi (Raspberry Pi SPI panels) and run it (docs/raspberry-pi.md)
 #   ./build.sh fuzz [SECONDS]           build the libFuzzer targets and run each for SECONDS (default 30)
-#   ./build.sh m0-bench                 Cortex-M0/M4F instructions per frame under qemu -> build/m0-bench/ (bench/m0)
+#   ./build.sh m0-bench [--docs]        Cortex-M0/M4F instructions per frame under qemu -> build/m0-bench/ (bench/m0);
+#                                       --docs also writes its tables into docs/performance.md
 #   ./build.sh m0-profile MODE [SCENE] [CPU] [BUDGET_Q8]
 #                                       one m0-bench frame's instructions per function (bench/m0/profile.sh)
 set -euo pipefail
@@ -119,7 +120,7 @@ fuzz)
     ;;
 m0-bench)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
-    bash "$root/bench/m0/run.sh" "$root"
+    bash "$root/bench/m0/run.sh" "$root" "$@"
     ;;
 m0-profile)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# run.sh ROOT: the Cortex-M benchmark (./build.sh m0-bench).
+# run.sh ROOT [--docs]: the Cortex-M benchmark (./build.sh m0-bench [--docs]).
 #  1. meshes: q3d-sim meshc (the dev build's q3d-sim) writes the bunny, teapot, sphere and icosphere headers;
 #  2. builds bench/m0's programs for the host, cortex-m0 and cortex-m4f (-Os), and the cortex-m0 ones
 #     again linked with divider_model.S (cpu "cortex-m0+hwdiv": the count with ports/mcu's RP2040
@@ -9,7 +9,9 @@
 #  4. fails unless every calibration is within 1 % and every frame CRC equals the host's (and every
 #     banded frame's CRC its full frame's);
 #  5. writes build/m0-bench/m0-bench.csv, m0-bench.md (tables.awk) and m0-sizes.md (sizes.sh), and
-#     prints the table.
+#     prints the table;
+#  6. with --docs, after a run that passed: splices those tables into docs/performance.md between its
+#     marker comments (docs.sh), so the doc's tables are this run's.
 # Everything is deterministic: the same lib/ gives the same file.
 # M0_BENCH_DEFINES="NAME=VALUE;..." (optional) compiles every program, host and Cortex-M, with those
 # definitions: how the dials that are compile-time defaults are swept (docs/shading.md), e.g.
@@ -17,6 +19,12 @@
 # Run it once more without them to restore the standard results.
 set -euo pipefail
 root=$1
+docs=0
+case "${2:-}" in
+--docs) docs=1 ;;
+"") ;;
+*) echo "m0-bench: unknown option '$2' (the only option is --docs)"; exit 2 ;;
+esac
 out="$root/build/m0-bench"
 jobs=$(nproc 2>/dev/null || echo 2)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -143,4 +151,8 @@ echo
 echo "m0-bench: $(($(wc -l <"$csv") - 1)) rows in $csv; build $((built - start)) s, runs $((ran - built)) s," \
      "total $(($(date +%s) - start)) s"
 [ $status -eq 0 ] && echo "m0-bench: every frame CRC equals the host's" || echo "m0-bench: FAILED"
+if [ $docs -eq 1 ]; then
+    [ $status -eq 0 ] || { echo "m0-bench --docs: the run failed, docs/performance.md left as it was"; exit $status; }
+    bash "$here/docs.sh" "$out" "$root/docs/performance.md"
+fi
 exit $status
