@@ -18,12 +18,14 @@ cp "$doc" "$work/doc"
 # The size table without the per-program symbol lists that follow it.
 awk '/^\|/ { table = 1 } table && !/^\|/ { exit } { print }' "$out/m0-sizes.md" >"$work/sizes"
 
-# splice NAME FILE: the lines between NAME's markers become FILE's lines.
+# splice NAME FILE: the lines between NAME's markers become FILE's lines, set off by blank lines
+# (so a table ends before the end marker).
 splice() {
     awk -v name="$1" -v file="$2" '
         index($0, "<!-- " name ":begin") == 1 {
-            print; while ((getline line < file) > 0) print line; close(file); inside = 1; begun = 1; next }
-        index($0, "<!-- " name ":end") == 1 { inside = 0; ended = 1 }
+            print; print ""; while ((getline line < file) > 0) print line; close(file); inside = 1; begun = 1
+            next }
+        index($0, "<!-- " name ":end") == 1 { print ""; inside = 0; ended = 1 }
         !inside { print }
         END { exit !(begun && ended && !inside) }' "$work/doc" >"$work/next" ||
         { echo "m0-bench --docs: $doc has no <!-- $1:begin --> ... <!-- $1:end --> pair"; exit 1; }
