@@ -21,7 +21,7 @@
 // mesh.vertex_count frame_vertex entries + band_bin_entries(triangle_count, bands) uint16) and the
 // first band runs the vertex stage once and bins the triangles by the first band they touch; every
 // band then draws only its own triangles, bit-identical to the full frame. band_frame_bytes below is
-// its RAM; docs/performance.md ("Vertex stage and bands") has the figures.
+// its RAM; docs/performance.md ("Vertex memory and bands") has the figures.
 // Errors: bad_argument for non-positive sizes or a null color_band. Never allocates.
 #pragma once
 #include <cstdint>

@@ -42,7 +42,7 @@
 // bytes each) every vertex is transformed exactly once, in index order, before any triangle; without it
 // vertex() runs for every triangle corner: 3 * triangle_count calls, about 6x the work on a closed mesh
 // (T ~ 2V), but no RAM. frame_vertex memory costs 28 + 4*NV bytes a vertex (rounded up to 4) and also
-// saves every per-corner outcode and projection; RAM per option: docs/performance.md ("Vertex stage").
+// saves every per-corner outcode and projection; RAM per option: docs/performance.md ("Vertex memory and bands").
 //
 // Errors (nothing is drawn): status::bad_argument for null indices with triangles, more than 65536
 // vertices, an index >= vertex_count, a non-positive viewport or a sub_bits the rasterizer rejects;

@@ -73,7 +73,7 @@ struct has_varyings_used<S, std::void_t<decltype(std::declval<const S&>().varyin
 // varyings [first, first + W) (first clamped into [0, NV - W]; varyings_used's bit i is then
 // v[first + i]), and only those get planes and per-row values. The adaptive kernel reads either the
 // normal or the vertex lighting, 3 of its 6 varyings: the window halves its rows' plane work
-// (docs/performance.md, "The adaptive kernel's window").
+// (docs/shading.md, "Adaptive: three levels under one bound").
 template <class S, int NV, class = void>
 struct span_window {
     static constexpr int value = NV;

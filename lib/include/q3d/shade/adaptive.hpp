@@ -329,7 +329,7 @@ struct dot_range {
 // The interpolation-error weights of a triangle, per channel c (8.8 LSB), so that a segment of L
 // pixels with turn rate w errs, against the exact per-pixel evaluation, by at most
 //   err_c(L) = L^2/8 * w^2 * w2[c]  +  L/4 * w * w1[c]  +  fixed[c]
-// (the proof is in docs/shading.md, "The adaptive bound"):
+// (the proof is in docs/shading.md, "The segment bound"):
 //   w2     the curvature of the smooth part: 37/32 kd (|u''| <= 1.155 w^2; 13/8 when L turns too)
 //          per light lit somewhere, plus ks * spec_curvature15 at the largest reachable t = N.H;
 //   w1     kinks, i.e. slope changes (a kink of slope change s errs by <= L/4 * s): kd at a terminator
@@ -457,7 +457,7 @@ inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, cons
 // exact lighting at its vertices n0..n2 (q2_14), directional lights and a viewer at infinity. The
 // error against the exact per-pixel lighting, 8.8 LSB (UINT64_MAX: no bound), is
 //   W2 * w^2 / 6  +  W1 * w / sqrt(3)  +  fixed,    w = max_ij |n_i - n_j| / min |N|
-// (docs/shading.md, "Level (a)"): at a point of barycentrics l_i, the interpolant minus the value is
+// (docs/shading.md, "The whole-triangle bound"): at a point of barycentrics l_i, the interpolant minus the value is
 // sum_i l_i R_i, R_i the Taylor remainder of I along the segment to vertex i, on which N moves by
 // n_i - N, so |R_i| <= W2/2 |n_i - N|^2 / |N|min^2 + W1 |n_i - N| / |N|min, and sum_i l_i |n_i - N|^2
 // <= (the triangle's circumradius)^2 <= max edge^2 / 3. |N|^2 >= min_ij n_i . n_j (|N|^2 is a convex

@@ -95,7 +95,7 @@ struct adaptive_vertex {
 };
 
 // adaptive_shader::too_small_for_segments' default threshold, pixels, measured on the standard scenes
-// (docs/shading.md, "Level (b) only where it pays"): the best on a Cortex-M0 lies at 48-64, on x86-64
+// (docs/shading.md, "Where each level pays"): the best on a Cortex-M0 lies at 48-64, on x86-64
 // at 16-32 (64-bit products cost the M0 libgcc calls, so its bound costs more); one value for every
 // CPU, since it changes pixels and results are the same on all of them. Q3D_ADAPTIVE_SEGMENT_MIN_INTERIOR
 // overrides it at compile time (how the measurement sweeps it; set_segment_min_interior at run time).
@@ -117,8 +117,8 @@ inline constexpr int default_freeze_min_pixels = Q3D_ADAPTIVE_FREEZE_MIN_PIXELS;
 // segment bound, segment_min_interior, or takes the 3x3 form of several lights). That decision (the
 // quick tests, sometimes the split bound or whole_triangle_error) costs a Cortex-M0 ~1,200
 // instructions a triangle, while level (a) saves ~230 a pixel: on the teapot's many small triangles
-// the decision costs more than it saves. Measured on the standard scenes (docs/shading.md, "Level
-// (a) only where it pays"): 16 is the best single value on the M0 at 4 LSB (at 1 LSB, where fewer
+// the decision costs more than it saves. Measured on the standard scenes (docs/shading.md, "Where
+// each level pays"): 16 is the best single value on the M0 at 4 LSB (at 1 LSB, where fewer
 // triangles qualify, 24-32). Speed only: the exact level is always within the budget.
 // Q3D_ADAPTIVE_WHOLE_MIN_PIXELS overrides it at compile time (how the measurement sweeps it);
 // set_whole_min_pixels at run time.
@@ -450,7 +450,7 @@ private:
     // bound (triangle_weights, the turn rate, the length search) costs ~3,500 once. Estimated from
     // the triangle's area less two end pixels per row: below segment_min_interior pixels the triangle
     // goes exact (level (c)) without computing the bound. Speed only: the exact path is always
-    // within budget. docs/shading.md, "Level (b) only where it pays", has the measurement.
+    // within budget. docs/shading.md, "Where each level pays", has the measurement.
     template <int NV>
     bool too_small_for_segments(const screen_vertex<NV>& a, const screen_vertex<NV>& b, const screen_vertex<NV>& c) const {
         if (tuning_.segment_min_interior <= 0) return false;

@@ -16,7 +16,7 @@
 //   |error| <= max(sum kd a (k_R - 1) + ks h(b)(k_R^n - 1),  sum ks (C + h(b)(k_G^n - 1)) + kd a (k_G - 1))
 // plus the evaluation noise and roundings (the caller's fixed term). The curvature bound adds the
 // curvature of both parts at their worst t instead; this one weighs the normalisation by the
-// triangle's own N.L and t^n. Measured slack: docs/shading.md, "A second bound of level (a)".
+// triangle's own N.L and t^n. Measured slack: docs/shading.md, "Slack of the level (a) bound".
 // ~6 t^n and 2 divisions a triangle (a Cortex-M0: ~1,000 instructions with one light).
 #pragma once
 #include <cstdint>

@@ -9,7 +9,7 @@
 // full bound's (the proof is below, each step with its inequality), so it says "fits" only where
 // whole_triangle_error does too: no decision, so no pixel, changes; triangles it cannot settle take
 // the full bound as before. tests/shade/test_adaptive_whole.cpp checks upper >= full on random
-// triangles and the tables' monotonicity; docs/shading.md, "The quick tests of level (a)".
+// triangles and the tables' monotonicity; docs/shading.md, "The whole-triangle bound".
 #pragma once
 #include <cstdint>
 

@@ -18,7 +18,7 @@
 // k = 0 is exactly phong_shader (every pixel is an end point): tests/shade checks bit equality. At
 // k = 0 and on spans of 1-2 pixels the kernel runs a per-pixel loop without segment set-up (exact(),
 // also adaptive_shader's exact path): phong_shader's own on the directional fast path, else its own;
-// and a last segment of one pixel needs no reciprocal (measured: docs/shading.md).
+// and a last segment of one pixel needs no reciprocal (docs/shading.md, "Combined").
 // Per pixel: 3 adds, 3 rounding shifts, a pack, the depth test; per segment one exact evaluation.
 #pragma once
 #include <cstdint>
@@ -176,7 +176,7 @@ private:
     // Spans whose every pixel is a segment end, on the directional fast path: phong_shader's loop,
     // whose evaluation is inlined (-Os keeps eval() out of line for its several call sites here: a
     // call per pixel on the Cortex-M0). With point lights or a local viewer this class's own loop
-    // measured cheaper (x86-64 callgrind, docs/shading.md). The same pixels either way.
+    // measured cheaper (x86-64 callgrind, docs/shading.md, "Combined"). The same pixels either way.
     static constexpr bool phong_loop = !needs_position(Features);
     struct no_phong {
         constexpr no_phong(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
