@@ -407,9 +407,10 @@ TEST(ShadeLighting, PackBiasedMatchesPack) {
 }
 
 namespace {
-// The per-point formula of directional lights written plainly: every light's terms added, t = N.H
-// rounded (1 - |N - H|^2 / 2 from t >= 1 - 16 / n when n >= 128), the specular gate as a factor (16 N.L below 1/16),
-// the rounding shifts as shr_round32. The reference light_at and the fast path must both equal.
+// The per-point formula of directional lights written plainly, without the per-draw
+// pixel_lighting: every light's terms added, t = N.H rounded (1 - |N - H|^2 / 2 from t >= 1 - 16 / n
+// when n >= 128), the specular gate as a factor (16 N.L below 1/16), the rounding shifts as
+// shr_round32. The reference light_at and the fast path must both equal.
 std::int32_t shr_round_reference(std::int32_t v, int s) { return (v >> s) + ((v >> (s - 1)) & 1); }
 template <unsigned F, int N>
 rgb_intensity light_at_reference(const lighting<N>& lt, const specular_table& spec, vec3_n n) {

@@ -42,7 +42,7 @@
 // bytes each) every vertex is transformed exactly once, in index order, before any triangle; without it
 // vertex() runs for every triangle corner: 3 * triangle_count calls, about 6x the work on a closed mesh
 // (T ~ 2V), but no RAM. frame_vertex memory costs 28 + 4*NV bytes a vertex (rounded up to 4) and also
-// saves every per-corner outcode and projection; RAM per option: docs/performance.md ("Vertex stage").
+// saves every per-corner outcode and projection; RAM per option: docs/performance.md ("Vertex memory and bands").
 //
 // Errors (nothing is drawn): status::bad_argument for null indices with triangles, more than 65536
 // vertices, an index >= vertex_count, a non-positive viewport or a sub_bits the rasterizer rejects;
@@ -53,7 +53,7 @@
 // work is the rasterizer's and the span shader's (32-bit only).
 // Stack: the clip polygons and projected vertices live on the stack: draw_indexed<2> takes 1240 bytes
 // on a Cortex-M0+ (arm-none-eabi-g++ -Os -fstack-usage), plus 400 for rasterize_triangle.
-// Measured (x86-64, callgrind): bench_sim's issue-9 frame and bench_geometry, docs/performance.md.
+// Measured (x86-64, callgrind): bench_sim's firmware frame and bench_geometry, docs/performance.md.
 #pragma once
 #include <cstdint>
 

@@ -7,7 +7,7 @@
 // The normal at segment end i+1 is the one at end i plus dv << k: an accumulating addition, done in
 // modular uint32 exactly like the rasterizer's own v + i * dv, so it never drifts from it.
 //
-// The last, shorter segment (r = (n - 1) mod S pixels, decision 1 of method.md), a template choice:
+// The last, shorter segment (r = (n - 1) mod S pixels), a template choice:
 //   partial_segment::reciprocal (default)  the end value is evaluated exactly at the last pixel and
 //       the step is (I_last - I_start) / r, from math's recip32 (1/r to 2^-16 relative; the step is
 //       off by < 2^-16 * |I_last - I_start| per pixel): one evaluation at the true end, one recip32
@@ -18,7 +18,7 @@
 // k = 0 is exactly phong_shader (every pixel is an end point): tests/shade checks bit equality. At
 // k = 0 and on spans of 1-2 pixels the kernel runs a per-pixel loop without segment set-up (exact(),
 // also adaptive_shader's exact path): phong_shader's own on the directional fast path, else its own;
-// and a last segment of one pixel needs no reciprocal (measured: docs/shading.md).
+// and a last segment of one pixel needs no reciprocal (docs/shading.md, "Combined").
 // Per pixel: 3 adds, 3 rounding shifts, a pack, the depth test; per segment one exact evaluation.
 #pragma once
 #include <cstdint>
@@ -176,7 +176,7 @@ private:
     // Spans whose every pixel is a segment end, on the directional fast path: phong_shader's loop,
     // whose evaluation is inlined (-Os keeps eval() out of line for its several call sites here: a
     // call per pixel on the Cortex-M0). With point lights or a local viewer this class's own loop
-    // measured cheaper (x86-64 callgrind, docs/shading.md). The same pixels either way.
+    // measured cheaper (x86-64 callgrind, docs/shading.md, "Combined"). The same pixels either way.
     static constexpr bool phong_loop = !needs_position(Features);
     struct no_phong {
         constexpr no_phong(Target&, Depth*, const lighting<MaxLights>&, const specular_table&) {}
