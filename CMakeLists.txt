@@ -10,7 +10,7 @@ else()
 endif()
 
 option(Q3D_BUILD_TESTS "Build the GoogleTest suite" ${Q3D_IS_TOP})
-option(Q3D_BUILD_HOST_SIM "Build q3d-sim, the host simulator" ${Q3D_IS_TOP})
+option(Q3D_BUILD_HOST_SIM "Build the host library (host_sim/) and its programs in apps/" ${Q3D_IS_TOP})
 option(Q3D_BUILD_PORTS "Build the panel drivers and transports in ports/" ${Q3D_IS_TOP})
 option(Q3D_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(Q3D_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
@@ -25,17 +25,15 @@ include(Q3dWarnings)
 
 add_subdirectory(lib)
 
-# q3d::ports (header-only drivers) always exists; Q3D_BUILD_PORTS adds the Linux transport and q3d-pi.
+# q3d::ports (header-only drivers) always exists; Q3D_BUILD_PORTS adds the Linux transport.
 if(EXISTS ${PROJECT_SOURCE_DIR}/ports/CMakeLists.txt)
   add_subdirectory(ports)
 endif()
 if(Q3D_BUILD_HOST_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/host_sim/CMakeLists.txt)
   add_subdirectory(host_sim)
 endif()
-# q3d-pi: the Linux transport (ports/linux) plus the host library (scenes, virtual panel).
-if(TARGET q3d_port_linux AND TARGET q3d_host)
-  add_subdirectory(ports/linux/q3d-pi)
-endif()
+# The programs over the host library: q3d-sim, and q3d-pi where the Linux transport is built.
+add_subdirectory(apps)
 if(Q3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -77,7 +77,7 @@ demo)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}"
     cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
     cmake --build "$root/build/release" -j "$jobs" --target q3d-sim
-    cd "$here" && exec "$root/build/release/host_sim/q3d-sim" "$@"
+    cd "$here" && exec "$root/build/release/apps/q3d-sim/q3d-sim" "$@"
     ;;
 test)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}"
@@ -110,7 +110,7 @@ pi)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_pi[@]}"
     cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
     cmake --build "$root/build/release" -j "$jobs" --target q3d-pi
-    cd "$here" && exec "$root/build/release/ports/linux/q3d-pi/q3d-pi" "$@"
+    cd "$here" && exec "$root/build/release/apps/q3d-pi/q3d-pi" "$@"
     ;;
 fuzz)
     need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_fuzz[@]}"

@@ -1,4 +1,5 @@
-# The host simulator: the library q3d_host (everything outside cli/) and the q3d-sim executable (cli/).
+# The host library q3d_host: scenes, mesh loaders, the reference renderer, the virtual panel and image
+# output, shared by the programs in apps/ (q3d-sim, q3d-pi), the tests and the benchmarks.
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(STB IMPORTED_TARGET stb)
@@ -11,8 +12,6 @@ if(NOT STB_FOUND OR NOT Q3D_STB_IMAGE_WRITE)
 endif()
 
 file(GLOB_RECURSE Q3D_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER Q3D_HOST_SOURCES EXCLUDE REGEX "/cli/")
-file(GLOB Q3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 
 # Assets are embedded at build time (assets/embed.cmake) so an installed q3d-sim is self-contained.
 set(Q3D_ASSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/assets)
@@ -42,11 +41,7 @@ if(Q3D_BUILD_FUZZERS)
   target_link_options(q3d_host INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_executable(q3d-sim ${Q3D_CLI_SOURCES})
-target_link_libraries(q3d-sim PRIVATE q3d_host)
 # The host code keeps lib/'s warning set too (as warnings: -Werror stays a lib/ rule).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(q3d_host PRIVATE -Wall -Wextra -Wconversion -Wshadow)
-  target_compile_options(q3d-sim PRIVATE -Wall -Wextra -Wconversion -Wshadow)
 endif()
-install(TARGETS q3d-sim RUNTIME DESTINATION bin)

@@ -1,6 +1,7 @@
 # ports/: panel drivers over the bus contract (header-only, lib/'s rules: no heap, no float, no exceptions)
 # and the transports. q3d_ports is what firmware links; the Linux transport q3d_port_linux (spidev +
-# libgpiod) and q3d-pi are in linux/, configured only when the target system is Linux.
+# libgpiod) is in linux/, configured only when the target system is Linux. Nothing here uses host_sim/:
+# the programs over both (q3d-pi) are in apps/.
 add_library(q3d_ports INTERFACE)
 add_library(q3d::ports ALIAS q3d_ports)
 target_include_directories(q3d_ports INTERFACE

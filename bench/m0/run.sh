@@ -28,7 +28,7 @@ mkdir -p "$out/meshes"
 # 1. Meshes (only when q3d-sim changed).
 cmake --preset dev -S "$root" >/dev/null
 cmake --build "$root/build/dev" -j "$jobs" --target q3d-sim
-sim="$root/build/dev/host_sim/q3d-sim"
+sim="$root/build/dev/apps/q3d-sim/q3d-sim"
 for s in bunny teapot sphere icosphere; do
     h="$out/meshes/m0_$s.hpp"
     if [ ! -f "$h" ] || [ "$sim" -nt "$h" ]; then "$sim" meshc --scene "$s" --name "m0_$s" -o "$h"; fi

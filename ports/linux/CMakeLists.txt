@@ -1,4 +1,4 @@
-# The Linux transport (spidev + libgpiod) and q3d-pi, against the target's libgpiod as pkg-config finds
+# The Linux transport (spidev + libgpiod), against the target's libgpiod as pkg-config finds
 # it: the build machine's natively, the multiarch libgpiod-dev:arm64 / :armhf when cross compiling (the
 # toolchain files point pkg-config at the target's .pc files). The libgpiod API changed completely in
 # 2.0: the major version picks the code path (Q3D_GPIOD_MAJOR).
@@ -73,4 +73,3 @@ if(Q3D_BUILD_TESTS AND EXISTS "${Q3D_LIBGPIOD2_DIR}/include/gpiod.h")
 elseif(Q3D_BUILD_TESTS)
   message(STATUS "q3d: ${Q3D_LIBGPIOD2_DIR} not found: the libgpiod 2.x path is tested only where libgpiod 2.x is installed")
 endif()
-# q3d-pi (q3d-pi/) needs the host library, configured after ports/: the top-level CMakeLists adds it.

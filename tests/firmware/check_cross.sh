@@ -31,7 +31,7 @@ pi_targets=(q3d-pi q3d_panel_linux q3d_panel_gpio_v1 q3d_panel_driver)
 pi_native="$root/build/dev"
 cmake --preset dev -S "$root" >/dev/null
 cmake --build "$pi_native" -j "$jobs" --target q3d-pi
-"$pi_native/ports/linux/q3d-pi/q3d-pi" --dry-run --frames 3 -o "$pi_native/pi-glass.png" >/dev/null
+"$pi_native/apps/q3d-pi/q3d-pi" --dry-run --frames 3 -o "$pi_native/pi-glass.png" >/dev/null
 for preset in aarch64 armhf; do
     pi_start=$(date +%s)
     cmake --build "$root/build/$preset" -j "$jobs" --target "${pi_targets[@]}"
@@ -41,7 +41,7 @@ for preset in aarch64 armhf; do
     tri=aarch64-linux-gnu; [ "$preset" = armhf ] && tri=arm-linux-gnueabihf
     qroot=/; [ -e "/usr/lib/$tri/libc.so.6" ] || qroot=/usr/$tri
     glass="$root/build/$preset/pi-glass.png"
-    timeout 300 "$emu" -L "$qroot" "$root/build/$preset/ports/linux/q3d-pi/q3d-pi" --dry-run --frames 3 -o "$glass" >/dev/null ||
+    timeout 300 "$emu" -L "$qroot" "$root/build/$preset/apps/q3d-pi/q3d-pi" --dry-run --frames 3 -o "$glass" >/dev/null ||
         { echo "cross: $preset q3d-pi --dry-run failed under qemu-user"; status=1; }
     if cmp -s "$pi_native/pi-glass.png" "$glass"; then
         echo "cross: $preset q3d-pi --dry-run --frames 3 glass equals x86-64's ($(( $(date +%s) - pi_start )) s)"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/args.hpp"
+#include "q3d-sim/args.hpp"
 
 namespace {
 
