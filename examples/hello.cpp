@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "q3d/crc32.hpp"
 #include "q3d/meshes/cube.hpp"
 #include "q3d/scene.hpp"
 
@@ -24,18 +25,16 @@ int main(int argc, char** argv) {
     return 0;
 }
 
-// Not part of the hello: a CRC-32 (IEEE) of the little-endian pixels, and the optional PPM.
+// Not part of the hello: the CRC-32 of the little-endian pixels (q3d/crc32.hpp), and the optional PPM.
 static void report(const char* ppm_path) {
-    std::uint32_t crc = 0xFFFFFFFFu;
+    q3d::crc32 crc;
     int lit = 0;
     for (q3d::rgb565 p : pixels) {
         lit += p.v != 0;
-        for (std::uint8_t byte : {std::uint8_t(p.v & 0xFF), std::uint8_t(p.v >> 8)}) {
-            crc ^= byte;
-            for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-        }
+        const std::uint8_t bytes[2] = {std::uint8_t(p.v & 0xFF), std::uint8_t(p.v >> 8)};
+        crc.add(bytes, 2);
     }
-    std::printf("hello: %d of %d pixels lit, crc32 %08x\n", lit, 240 * 240, static_cast<unsigned>(~crc));
+    std::printf("hello: %d of %d pixels lit, crc32 %08x\n", lit, 240 * 240, static_cast<unsigned>(crc.value()));
     if (ppm_path == nullptr) return;
     std::FILE* f = std::fopen(ppm_path, "wb");
     if (f == nullptr) return;

@@ -15,12 +15,12 @@
 
 #include "bench_modes.hpp"
 #include "counter.hpp"
-#include "crc32.hpp"
 #include "m0_bunny.hpp"
 #include "m0_icosphere.hpp"
 #include "m0_sphere.hpp"
 #include "m0_teapot.hpp"
 #include "q3d/band.hpp"
+#include "q3d/crc32.hpp"
 #include "q3d/draw2d.hpp"
 #include "text_out.hpp"
 
@@ -57,14 +57,14 @@ struct result {
 };
 
 // The finished rows (or band) into the CRC and the covered-pixel count.
-void consume(crc32& crc, std::uint32_t& pixels, const q3d::rgb565* color, const std::uint16_t* depth, int count) {
+void consume(q3d::crc32& crc, std::uint32_t& pixels, const q3d::rgb565* color, const std::uint16_t* depth, int count) {
     crc.add(color, static_cast<std::uint32_t>(count) * sizeof(q3d::rgb565));
     for (int i = 0; i < count; ++i) pixels += depth[i] != 0xFFFFu ? 1u : 0u;
 }
 
 result full_frame(const row& r) {
     result res;
-    crc32 crc;
+    q3d::crc32 crc;
     const std::uint64_t t0 = instructions_now();
     q3d::framebuffer<q3d::rgb565> fb(color_buffer, frame_width, frame_height);
     q3d::depth_buffer z(depth_buffer, frame_width, frame_height);
@@ -79,7 +79,7 @@ result full_frame(const row& r) {
 
 result banded_frame(const row& r) {
     result res;
-    crc32 crc;
+    q3d::crc32 crc;
     std::uint64_t outside = 0;  // the CRC's instructions, taken out of the frame's
     const std::uint64_t t0 = instructions_now();
     res.status = q3d::render_bands<q3d::rgb565>(

@@ -9,7 +9,6 @@
 #include <cstdint>
 
 #include "board.hpp"
-#include "crc32.hpp"
 #include "q3d/ports/band_sink.hpp"
 #include "q3d/ports/controllers/st7789.hpp"
 #include "q3d/ports/driver.hpp"

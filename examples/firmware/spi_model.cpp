@@ -5,13 +5,13 @@
 #include <cstdint>
 
 #include "board.hpp"
-#include "crc32.hpp"
+#include "q3d/crc32.hpp"
 
 namespace {
 bool dc_data = false, selected = false, in_pixels = false, dma_busy = false;
 const std::uint8_t* dma_bytes = nullptr;
 std::size_t dma_count = 0;
-std::uint32_t crc = 0;
+q3d::crc32 crc;
 
 void glass(const std::uint8_t* p, std::size_t n) {
     if (!selected) return;  // the panel ignores the wire while CS is high
@@ -19,7 +19,7 @@ void glass(const std::uint8_t* p, std::size_t n) {
         in_pixels = n > 0 && p[n - 1] == 0x2C;  // a command byte: RAMWR starts pixel data
         return;
     }
-    if (in_pixels) crc = example::crc32_update(crc, p, n);
+    if (in_pixels) crc.add(p, n);
 }
 } // namespace
 
@@ -43,7 +43,7 @@ void set_dc(bool data) { dc_data = data; }
 void set_cs(bool sel) { selected = sel; }
 void set_reset(bool) {}
 void delay_ms(std::uint32_t) {}  // no panel to wait for in the models
-std::uint32_t glass_crc() { return crc; }
-void glass_crc_reset() { crc = 0; }
+std::uint32_t glass_crc() { return crc.value(); }
+void glass_crc_reset() { crc = {}; }
 
 } // namespace board

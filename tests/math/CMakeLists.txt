@@ -7,7 +7,7 @@ target_link_libraries(q3d_math_measure PUBLIC q3d::q3d)
 target_include_directories(q3d_math_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 q3d_warnings(q3d_math_measure)
 
-foreach(what fixed vecmat isqrt recip rsqrt normalize trig pow rotation clamp intdiv)
+foreach(what fixed vecmat isqrt recip rsqrt normalize trig pow rotation clamp intdiv crc32)
   q3d_test(q3d_math_${what} test_${what}.cpp)
   target_link_libraries(q3d_math_${what} PRIVATE q3d_math_measure)
   q3d_warnings(q3d_math_${what})
