@@ -22,6 +22,7 @@ option(Q3D_INSTALL "Generate the install and find_package(q3d) config" ${Q3D_IS_
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(Q3dWarnings)
+include(Q3dBaremetal)
 
 add_subdirectory(lib)
 

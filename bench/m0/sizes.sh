@@ -14,7 +14,7 @@ harness_bytes() {
     arm-none-eabi-nm -S -C --defined-only "$1" | awk '
         $3 ~ /^[TtWwRr]$/ {
             name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
-            if (name ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/)
+            if (name ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/)
                 s += ("0x" $2) + 0 }
         END { print s + 0 }'
 }
@@ -72,7 +72,7 @@ for name in "${missed[@]}"; do
     echo
     nm_rows "$dir/m0bench_$name" | awk -F'\t' '
         function part(n) {
-            if (n ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/) return "benchmark harness"
+            if (n ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/) return "benchmark harness"
             if (n ~ /^__|^mem(cpy|set|move)$/) return "libgcc / libc (64-bit multiply and divide, memcpy)"
             if (n ~ /look_at|perspective|focal_length|sin_table|rotation|set_camera|set_lighting|shade::prepare|pow_table::build|unit_exact|orthonormal|ratio\(|operator\*\(q3d::mat4/) return "scene set-up (camera, projection, lighting, specular table)"
             if (n ~ /rasterize_triangle|edge_dda|make_plane|emit_rows|plane/) return "rasterizer (triangle set-up, edges, planes)"

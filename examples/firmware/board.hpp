@@ -4,7 +4,7 @@
 // docs/porting.md shows them for RP2040 (pico-sdk), STM32 (HAL) and ESP32 (esp-idf). The two boards
 // here are qemu-system-arm models and the host:
 //   board_qemu.cpp  micro:bit (nRF51, Cortex-M0) and MPS2-AN386 (Cortex-M4F) under qemu: the console is
-//                   ARM semihosting (startup.cpp)
+//                   ARM semihosting; start-up and linker scripts in ports/mcu/baremetal/
 //   board_host.cpp  the same program on the PC (stdout), which prints the CRC the boards must print
 // Neither qemu model has an SPI panel, so both share spi_model.cpp: SPI into a model of the glass
 // (the CRC of the pixel bytes), the DMA modelled as reading the bytes only when the transfer
@@ -17,7 +17,6 @@ namespace board {
 
 void init();                        // clocks, pins, the SPI peripheral and its DMA channel
 void console(const char* text);     // text to the developer (UART, RTT, semihosting, stdout)
-[[noreturn]] void finish(int code); // end of the program (on hardware: loop forever)
 
 // SPI to the panel, mode 0, MSB first. spi_write blocks until the last bit is out; spi_start arms
 // the DMA and returns at once (the bytes must stay untouched until spi_wait returns); spi_wait blocks

@@ -1,7 +1,6 @@
 // examples/firmware/board_host.cpp - the example on the PC: the console is stdout. The SPI side is
 // spi_model.cpp, as on the qemu boards, so the host prints the CRC the boards must print.
 #include <cstdio>
-#include <cstdlib>
 
 #include "board.hpp"
 
@@ -9,9 +8,5 @@ namespace board {
 
 void init() {}
 void console(const char* text) { std::fputs(text, stdout); }
-void finish(int code) {
-    std::fflush(stdout);
-    std::exit(code);
-}
 
 } // namespace board

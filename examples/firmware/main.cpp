@@ -62,7 +62,7 @@ std::uint32_t host_frame_crc(const scene_type& sc);  // host_reference.cpp
 
 int main() {
     board::init();
-    // Function-local statics: built here, not by static constructors (startup.cpp runs none).
+    // Function-local statics: built here, not by static constructors (the start-up runs none).
     static example::spi_dma_bus bus;
     static q3d::ports::panel_driver<example::spi_dma_bus> panel(bus, q3d::ports::st7789::panel_240x240);
     static scene_type sc;

@@ -1,10 +1,10 @@
 // Text output for the firmware-style programs: stdio on hosted targets, ARM semihosting on bare metal
-// (baremetal/startup.cpp). No printf, so the bare-metal image links no heap-using libc code.
+// (ports/mcu/baremetal/startup.cpp). No printf, so the bare-metal image links no heap-using libc code.
 #pragma once
 #include <cstdint>
 
 #if defined(Q3D_FW_BAREMETAL)
-extern "C" void q3d_fw_write(const char* s);
+#include "baremetal.hpp"
 #else
 #include <cstdio>
 inline void q3d_fw_write(const char* s) { std::fputs(s, stdout); }

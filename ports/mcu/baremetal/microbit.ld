@@ -1,18 +1,18 @@
-/* examples/firmware/microbit.ld - micro:bit (nRF51822, Cortex-M0): 256 KiB flash at 0, 16 KiB of RAM
+/* ports/mcu/baremetal/microbit.ld - micro:bit (nRF51822, Cortex-M0): 256 KiB flash at 0, 16 KiB of RAM
  * at 0x20000000.
  * Flash holds the vectors, code, constants (the mesh) and the initial values of .data; RAM holds
- * .data, .bss (the band buffers, the scene) and the stack, which grows down from the top of RAM.
+ * .data, .bss (buffers, the scene) and the stack, which grows down from the top of RAM.
  * Check what is left for the stack: arm-none-eabi-size the .elf, RAM minus .data minus .bss. */
 MEMORY
 {
   FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 256K
   RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 16K
 }
-ENTRY(example_reset)
+ENTRY(q3d_reset_handler)
 SECTIONS
 {
   .text : {
-    KEEP(*(.vectors))          /* the core reads the vector table at address 0 */
+    KEEP(*(.isr_vector))       /* the core reads the vector table at address 0 */
     *(.text*)
     *(.rodata*)
     . = ALIGN(4);

@@ -1,18 +1,19 @@
-/* examples/firmware/mps2_an386.ld - MPS2-AN386 (Cortex-M4F): 4 MiB of code memory at 0, 4 MiB of RAM at
+/* ports/mcu/baremetal/mps2-an386.ld - MPS2-AN386 (Cortex-M4F; m0-bench runs its Cortex-M0 builds on the
+ * same map, qemu mps2-an385): 4 MiB of code memory at 0, 4 MiB of RAM at
  * 0x20000000.
  * Flash holds the vectors, code, constants (the mesh) and the initial values of .data; RAM holds
- * .data, .bss (the band buffers, the scene) and the stack, which grows down from the top of RAM.
+ * .data, .bss (buffers, the scene) and the stack, which grows down from the top of RAM.
  * Check what is left for the stack: arm-none-eabi-size the .elf, RAM minus .data minus .bss. */
 MEMORY
 {
   FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 4M
   RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 4M
 }
-ENTRY(example_reset)
+ENTRY(q3d_reset_handler)
 SECTIONS
 {
   .text : {
-    KEEP(*(.vectors))          /* the core reads the vector table at address 0 */
+    KEEP(*(.isr_vector))       /* the core reads the vector table at address 0 */
     *(.text*)
     *(.rodata*)
     . = ALIGN(4);
