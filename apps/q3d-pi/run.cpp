@@ -16,7 +16,6 @@
 #include "q3d/ports/driver.hpp"
 #include "q3d/ports/linux/threaded_bus.hpp"
 #include "q3d/ports/panels.hpp"
-#include "q3d/ports/partial.hpp"
 #include "wires.hpp"
 
 namespace q3d::pi {
@@ -75,15 +74,6 @@ struct totals {
     double seconds = 0;
 };
 
-ports::wire_stats minus(const ports::wire_stats& a, const ports::wire_stats& b) {
-    ports::wire_stats d;
-    d.commands = a.commands - b.commands;
-    d.param_bytes = a.param_bytes - b.param_bytes;
-    d.pixel_bytes = a.pixel_bytes - b.pixel_bytes;
-    d.windows = a.windows - b.windows;
-    return d;
-}
-
 void print_stats(int f, const frame_figures& g, double hz) {
     const double wire_ms = sim::wire_seconds(g.sent, hz) * 1e3;
     const double share = g.total_ms > 0 ? 100.0 * wire_ms / g.total_ms : 0.0;
@@ -107,15 +97,6 @@ std::string overlay_text(const options& o, const frame_figures& last, double hz,
     }
     return buf;
 }
-
-// One diff of the options' kind in caller-owned vectors, and the sink over it.
-template <class F>
-struct diff_store {
-    std::vector<F> prev;
-    std::vector<std::uint32_t> hashes;
-    std::unique_ptr<ports::frame_diff<F>> frame;
-    std::unique_ptr<ports::row_hash_diff<F>> rows;
-};
 
 template <class F, class Sink>
 bool frame_loop(const options& o, driver& drv, ports::linux_io::threaded_bus& bus, wire& w, frame_source& src,
@@ -141,7 +122,7 @@ bool frame_loop(const options& o, driver& drv, ports::linux_io::threaded_bus& bu
         };
         const status s = ports::render_bands_double(width, height, lines, a.data(), b.data(), z.data(), draw, sink);
         g.total_ms = ms_since(t0);
-        g.sent = minus(drv.stats(), before);
+        g.sent = sim::wire_stats_between(before, drv.stats());
         g.waited_ms = double(bus.waited_ns() - waited0) / 1e6;
         g.messages = w.messages() - msgs0;
         if (s != status::ok) {
@@ -161,22 +142,9 @@ bool frame_loop(const options& o, driver& drv, ports::linux_io::threaded_bus& bu
 template <class F>
 bool run_frames(const options& o, driver& drv, ports::linux_io::threaded_bus& bus, wire& w, frame_source& src,
                 totals& t, std::string& err) {
-    const int width = drv.width(), height = drv.height();
-    diff_store<F> d;
-    if (!o.partial) {
-        ports::band_sink<ports::linux_io::threaded_bus> sink(drv);
-        return frame_loop<F>(o, drv, bus, w, src, sink, t, err);
-    }
-    if (o.diff == "prev") {
-        d.prev.resize(std::size_t(width) * std::size_t(height));
-        ports::frame_diff<F> diff(d.prev.data(), width, height);
-        ports::band_sink<ports::linux_io::threaded_bus, ports::frame_diff<F>> sink(drv, diff);
-        return frame_loop<F>(o, drv, bus, w, src, sink, t, err);
-    }
-    const int group = o.diff == "bands" ? o.band : 1;
-    d.hashes.resize(std::size_t(ports::row_hash_diff<F>::groups_for(height, group)));
-    ports::row_hash_diff<F> diff(d.hashes.data(), width, height, group);
-    ports::band_sink<ports::linux_io::threaded_bus, ports::row_hash_diff<F>> sink(drv, diff);
+    const sim::diff_mode mode = o.partial ? sim::diff_mode_named(o.diff) : sim::diff_mode::full;
+    sim::diff_state<F> diff(mode, drv.width(), drv.height(), o.band);
+    ports::band_sink<ports::linux_io::threaded_bus, sim::diff_state<F>> sink(drv, diff);
     return frame_loop<F>(o, drv, bus, w, src, sink, t, err);
 }
 

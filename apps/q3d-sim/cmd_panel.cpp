@@ -102,10 +102,7 @@ int cmd_panel(int argc, char** argv) {
     opt.panel = cfg;
     opt.orient = {static_cast<std::uint8_t>(rotation), mirror};
     opt.band_lines = band;
-    opt.diff = !partial ? diff_mode::full
-               : diff_word == "rows" ? diff_mode::row_hashes
-               : diff_word == "bands" ? diff_mode::band_hashes
-                                      : diff_mode::previous_frame;
+    opt.diff = partial ? diff_mode_named(diff_word) : diff_mode::full;
     parse_misconfig(fault_word, opt.fault);
     if (opt.fault == panel_misconfig::offset && cfg->offsets[rotation].x == 0 && cfg->offsets[rotation].y == 0)
         warn(std::string("--fault offset: ") + cfg->controller + " " + cfg->variant + " has no offset in rotation " +

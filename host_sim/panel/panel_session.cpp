@@ -45,17 +45,12 @@ ports::panel_config with_fault(ports::panel_config c, panel_misconfig f) {
     return c;
 }
 
-template <class F>
-struct diff_state {
-    std::vector<F> prev;
-    std::vector<std::uint32_t> hashes;
-    std::unique_ptr<ports::frame_diff<F>> frame;
-    std::unique_ptr<ports::row_hash_diff<F>> rows;
-};
-
 } // namespace
 
 struct panel_session::state {
+    state(diff_mode mode, int w, int h, int band_lines)
+        : d16(mode, w, h, band_lines), d18(mode, w, h, band_lines),
+          band16(std::size_t(w) * std::size_t(band_lines)), band18(band16.size()) {}
     diff_state<rgb565_be> d16;
     diff_state<rgb666> d18;
     std::vector<rgb565_be> band16;
@@ -95,38 +90,19 @@ bool panel_session::open(const session_options& opt, std::string& err) {
     panel_ = std::make_unique<virtual_panel>(*model);
     bus_ = std::make_unique<panel_bus>(*panel_);
     drv_ = std::make_unique<ports::panel_driver<panel_bus>>(*bus_, cfg_);
-    st_ = std::make_unique<state>();
     const status s = drv_->init(opt.orient);
     init_stats_ = drv_->stats();
     if (s != status::ok) {
         err = std::string("panel init failed: ") + to_string(s);
         return false;
     }
-    const int w = drv_->width(), h = drv_->height();
-    const int group = opt.diff == diff_mode::band_hashes ? opt.band_lines : 1;
-    auto setup = [&](auto& d) {
-        using F = typename std::decay_t<decltype(d.prev)>::value_type;
-        if (opt.diff == diff_mode::previous_frame) {
-            d.prev.resize(std::size_t(w) * std::size_t(h));
-            d.frame = std::make_unique<ports::frame_diff<F>>(d.prev.data(), w, h);
-        } else if (opt.diff != diff_mode::full) {
-            d.hashes.resize(std::size_t(ports::row_hash_diff<F>::groups_for(h, group)));
-            d.rows = std::make_unique<ports::row_hash_diff<F>>(d.hashes.data(), w, h, group);
-        }
-    };
-    setup(st_->d16);
-    setup(st_->d18);
-    st_->band16.resize(std::size_t(w) * std::size_t(opt.band_lines));
-    st_->band18.resize(std::size_t(w) * std::size_t(opt.band_lines));
+    st_ = std::make_unique<state>(opt.diff, drv_->width(), drv_->height(), opt.band_lines);
     return true;
 }
 
 std::size_t panel_session::diff_ram_bytes() const {
     if (!st_) return 0;
-    const bool b16 = cfg_.bytes_per_pixel() == 2;
-    const std::size_t prev = b16 ? st_->d16.prev.size() * sizeof(rgb565_be) : st_->d18.prev.size() * sizeof(rgb666);
-    const std::size_t hashes = (b16 ? st_->d16.hashes.size() : st_->d18.hashes.size()) * sizeof(std::uint32_t);
-    return prev + hashes;
+    return cfg_.bytes_per_pixel() == 2 ? st_->d16.ram_bytes() : st_->d18.ram_bytes();
 }
 
 template <class F, class Draw>
@@ -135,18 +111,10 @@ bool panel_session::send(Draw&& draw, ports::wire_stats& sent, std::string& err)
     diff_state<F>& d = st_->diff<F>();
     std::vector<F>& band = st_->band<F>();
     const int w = drv_->width(), h = drv_->height();
-    auto done = [&](const framebuffer<F>& b) -> status {
-        if (d.frame) return d.frame->send_band(*drv_, b);
-        if (d.rows) return d.rows->send_band(*drv_, b);
-        return drv_->write_band(b);
-    };
+    auto done = [&](const framebuffer<F>& b) { return d.send_band(*drv_, b); };
     const status s = render_bands<F>(w, h, opt_.band_lines, band.data(), nullptr,
                                      [&](framebuffer<F>& b, depth_buffer*) { return draw(b); }, done);
-    const ports::wire_stats& after = drv_->stats();
-    sent.commands = after.commands - before.commands;
-    sent.param_bytes = after.param_bytes - before.param_bytes;
-    sent.pixel_bytes = after.pixel_bytes - before.pixel_bytes;
-    sent.windows = after.windows - before.windows;
+    sent = wire_stats_between(before, drv_->stats());
     if (s != status::ok) {
         err = std::string("sending the frame failed: ") + to_string(s);
         return false;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "image/image.hpp"
+#include "panel/diff_state.hpp"
 #include "panel/panel_bus.hpp"
 #include "panel/virtual_panel.hpp"
 #include "q3d/ports/driver.hpp"
@@ -24,8 +25,6 @@ enum class panel_misconfig {
 };
 // "none", "bgr", "invert", "offset", "rotation"; false for any other word.
 bool parse_misconfig(const std::string& word, panel_misconfig& out);
-
-enum class diff_mode { full, previous_frame, row_hashes, band_hashes };
 
 struct session_options {
     const ports::panel_config* panel = nullptr;
@@ -72,6 +71,16 @@ private:
     std::unique_ptr<state> st_;
     ports::wire_stats init_stats_{};
 };
+
+// What the driver sent between two readings of its counters.
+inline ports::wire_stats wire_stats_between(const ports::wire_stats& before, const ports::wire_stats& after) {
+    ports::wire_stats d;
+    d.commands = after.commands - before.commands;
+    d.param_bytes = after.param_bytes - before.param_bytes;
+    d.pixel_bytes = after.pixel_bytes - before.pixel_bytes;
+    d.windows = after.windows - before.windows;
+    return d;
+}
 
 // Seconds on the wire: pixels at spi_hz, commands and parameters at min(spi_hz, cmd_hz).
 double wire_seconds(const ports::wire_stats& s, double spi_hz, double cmd_hz = 10e6);
