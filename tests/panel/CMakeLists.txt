@@ -26,7 +26,7 @@ if(TARGET q3d_port_linux)
   # that version's header: the system's for its own major version, the 2.2.4 copy for 2.x on 1.6 systems.
   set(q3d_linux_src ${PROJECT_SOURCE_DIR}/ports/linux/src)
   function(q3d_gpio_double name major header_dir)
-    q3d_test(${name} test_gpio_lines.cpp fake_gpiod_v${major}.cpp ${q3d_linux_src}/gpiod_lines.cpp
+    q3d_test(${name} test_gpio_lines.cpp fake_gpiod.cpp fake_gpiod_v${major}.cpp ${q3d_linux_src}/gpiod_lines.cpp
              ${q3d_linux_src}/linux_errors.cpp ${q3d_linux_src}/spidev_bus.cpp ${q3d_linux_src}/transfer_plan.cpp)
     target_include_directories(${name} BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/ports/linux/include ${header_dir})
     target_link_libraries(${name} PRIVATE q3d_ports)

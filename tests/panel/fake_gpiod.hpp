@@ -1,6 +1,7 @@
 // tests/panel/fake_gpiod.hpp - the world a recording double of libgpiod sees: which chips /dev has,
 // which lines other consumers hold, which calls fail; and what q3d asked for, as a trace that reads
-// the same for both API versions (fake_gpiod_v1.cpp: 1.6 signatures; fake_gpiod_v2.cpp: 2.x).
+// the same for both API versions (fake_gpiod_v1.cpp: 1.6 signatures; fake_gpiod_v2.cpp: 2.x; the
+// recording they share: fake_gpiod.cpp).
 #pragma once
 #include <map>
 #include <string>
@@ -32,5 +33,16 @@ struct fake_gpiod_world {
 };
 
 fake_gpiod_world& fake_gpiod();
+extern const char* const fake_gpiod_api;  // each double's API version ("1.6", "2.x")
+
+// The recording part both doubles share (fake_gpiod.cpp): each checks the world, sets errno and
+// returns false or null on failure, and appends to the trace on success. The doubles only adapt the
+// calls of their API to these.
+const fake_chip_spec* fake_open_chip(const char* path);  // ENOENT, or the world's open_errno
+void fake_close_chip(const fake_chip_spec& chip);
+bool fake_request_output(unsigned int offset, int value, const std::string& consumer);  // EBUSY if held
+bool fake_set_value(unsigned int offset, int value);                                    // set_errno
+void fake_release(unsigned int offset);
+const char* fake_other_consumer(unsigned int offset);  // who else holds the line, or null
 
 } // namespace q3d::test

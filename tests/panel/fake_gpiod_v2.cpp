@@ -1,5 +1,6 @@
 // tests/panel/fake_gpiod_v2.cpp - a recording double of the libgpiod 2.x calls q3d makes, compiled
-// against the 2.x header (the 2.2.4 copy beside the repository) so the signatures are the real ones.
+// against the 2.x header (the 2.2.4 copy beside the repository) so the signatures are the real ones;
+// the recording is fake_gpiod.cpp's.
 #include <gpiod.h>
 
 #include <cerrno>
@@ -8,7 +9,7 @@
 
 #include "fake_gpiod.hpp"
 
-using q3d::test::fake_gpiod;
+namespace fake = q3d::test;
 
 struct gpiod_chip {
     q3d::test::fake_chip_spec spec;
@@ -34,33 +35,17 @@ struct gpiod_line_request {
     unsigned int offset = 0;
 };
 
-namespace q3d::test {
-fake_gpiod_world& fake_gpiod() {
-    static fake_gpiod_world w;
-    if (w.api.empty()) w.api = "2.x";
-    return w;
-}
-} // namespace q3d::test
+const char* const q3d::test::fake_gpiod_api = "2.x";
 
 extern "C" {
 
 gpiod_chip* gpiod_chip_open(const char* path) {
-    auto& w = fake_gpiod();
-    if (w.open_errno != 0) return errno = w.open_errno, nullptr;
-    for (const auto& c : w.chips) {
-        if (c.path != path) continue;
-        w.trace.push_back("open " + c.path);
-        ++w.chips_open;
-        return new gpiod_chip{c};
-    }
-    errno = ENOENT;
-    return nullptr;
+    const fake::fake_chip_spec* spec = fake::fake_open_chip(path);
+    return spec != nullptr ? new gpiod_chip{*spec} : nullptr;
 }
 
 void gpiod_chip_close(gpiod_chip* chip) {
-    auto& w = fake_gpiod();
-    w.trace.push_back("close " + chip->spec.path);
-    --w.chips_open;
+    fake::fake_close_chip(chip->spec);
     delete chip;
 }
 
@@ -69,9 +54,8 @@ const char* gpiod_chip_info_get_label(gpiod_chip_info* info) { return info->labe
 void gpiod_chip_info_free(gpiod_chip_info* info) { delete info; }
 
 gpiod_line_info* gpiod_chip_get_line_info(gpiod_chip*, unsigned int offset) {
-    const auto& held = fake_gpiod().held;
-    const auto it = held.find(int(offset));
-    return new gpiod_line_info{it != held.end() ? it->second : std::string()};
+    const char* other = fake::fake_other_consumer(offset);
+    return new gpiod_line_info{other != nullptr ? other : ""};
 }
 const char* gpiod_line_info_get_consumer(gpiod_line_info* info) {
     return info->consumer.empty() ? nullptr : info->consumer.c_str();
@@ -103,29 +87,21 @@ void gpiod_request_config_set_consumer(gpiod_request_config* c, const char* cons
 void gpiod_request_config_free(gpiod_request_config* c) { delete c; }
 
 gpiod_line_request* gpiod_chip_request_lines(gpiod_chip* chip, gpiod_request_config* req, gpiod_line_config* cfg) {
-    auto& w = fake_gpiod();
     if (cfg->offsets.size() != 1 || int(cfg->offsets[0]) >= chip->spec.lines) return errno = EINVAL, nullptr;
-    const unsigned int off = cfg->offsets[0];
-    if (w.held.count(int(off)) != 0) return errno = EBUSY, nullptr;
     if (cfg->settings.direction != GPIOD_LINE_DIRECTION_OUTPUT) return errno = EINVAL, nullptr;
+    const unsigned int off = cfg->offsets[0];
     const int v = cfg->settings.value == GPIOD_LINE_VALUE_ACTIVE ? 1 : 0;
-    w.trace.push_back("request " + std::to_string(off) + " out " + std::to_string(v) + " " + req->consumer);
-    ++w.lines_held;
+    if (!fake::fake_request_output(off, v, req->consumer)) return nullptr;
     return new gpiod_line_request{off};
 }
 
 int gpiod_line_request_set_value(gpiod_line_request* r, unsigned int offset, gpiod_line_value value) {
-    auto& w = fake_gpiod();
     if (offset != r->offset) return errno = EINVAL, -1;
-    if (w.set_errno != 0) return errno = w.set_errno, -1;
-    w.trace.push_back("set " + std::to_string(offset) + " " + (value == GPIOD_LINE_VALUE_ACTIVE ? "1" : "0"));
-    return 0;
+    return fake::fake_set_value(offset, value == GPIOD_LINE_VALUE_ACTIVE ? 1 : 0) ? 0 : -1;
 }
 
 void gpiod_line_request_release(gpiod_line_request* r) {
-    auto& w = fake_gpiod();
-    w.trace.push_back("release " + std::to_string(r->offset));
-    --w.lines_held;
+    fake::fake_release(r->offset);
     delete r;
 }
 
