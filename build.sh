@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# q3d's one entry point for people and CI. Each command installs the Debian packages it needs when they
-# are missing (apt-get; through sudo when not root), configures with a CMake preset and builds.
+# q3d's one entry point for people and CI. Each command configures with a CMake preset and builds; the
+# Debian packages come from `./build.sh deps` (only demo and test install their own when missing, so
+# the README's two commands work on a fresh machine). A command whose packages are missing stops and
+# names the `./build.sh deps GROUP` to run.
 #
+#   ./build.sh deps [GROUP...]          install the Debian packages of each GROUP (apt-get, through sudo
+#                                       when not root; default all): demo test sanitize firmware examples
+#                                       cross pi fuzz bench all. cross also adds the Debian architectures
+#                                       arm64 and armhf (dpkg --add-architecture) for the target libraries
 #   ./build.sh demo [q3d-sim options]   render the default scene to ./q3d-demo.png (release build)
 #   ./build.sh test                     build everything (dev preset) and run the whole test suite
 #   ./build.sh sanitize                 the whole suite under ASan + UBSan
@@ -18,45 +24,102 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 here=$(pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 
-# Packages by purpose (the README lists why each is needed).
+# Packages by purpose (the README lists why each is needed); the groups below combine them.
 pkgs_build=(cmake ninja-build g++ pkg-config)
 pkgs_sim=(libstb-dev)
 pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
 pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
-pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user qemu-system-arm)
+pkgs_qemu_system=(qemu-system-arm)
+pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user)
 pkgs_fuzz=(clang libclang-rt-dev)
-# The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch).
-pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev)
 pkgs_pi=(libgpiod-dev)
+# The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch), as
+# PACKAGE:ARCH for each of cross_archs.
+cross_archs=(arm64 armhf)
+pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev)
 
-need() {
-    local missing=()
-    for p in "$@"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed' || missing+=("$p")
-    done
-    [ ${#missing[@]} -eq 0 ] && return 0
-    echo "q3d: installing missing Debian packages: ${missing[*]}"
-    local sudo=()
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+groups=(demo test sanitize firmware examples cross pi fuzz bench)
+
+# group_deps GROUP: sets want (packages) and want_archs (foreign Debian architectures) for GROUP.
+group_deps() {
+    want_archs=()
+    case "$1" in
+    demo) want=("${pkgs_build[@]}" "${pkgs_sim[@]}") ;;
+    test | sanitize) want=("${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}") ;;
+    firmware) want=("${pkgs_build[@]}" "${pkgs_firmware[@]}") ;;
+    examples | bench)
+        want=("${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" "${pkgs_qemu_system[@]}") ;;
+    cross)
+        want=("${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" "${pkgs_qemu_system[@]}"
+              "${pkgs_cross[@]}")
+        want_archs=("${cross_archs[@]}")
+        local a p
+        for a in "${cross_archs[@]}"; do for p in "${pkgs_multiarch[@]}"; do want+=("$p:$a"); done; done ;;
+    pi) want=("${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_pi[@]}") ;;
+    fuzz) want=("${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_fuzz[@]}") ;;
+    *) echo "q3d: unknown dependency group '$1' (groups: ${groups[*]} all)" >&2; exit 2 ;;
+    esac
 }
 
-# need_arch ARCH...: the multiarch packages for each Debian architecture (adds the architecture first).
-need_arch() {
-    local sudo=() added=0
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-    for a in "$@"; do
-        if ! dpkg --print-foreign-architectures | grep -qx "$a"; then
-            echo "q3d: adding the Debian architecture $a (dpkg --add-architecture $a)"
-            "${sudo[@]}" dpkg --add-architecture "$a"
-            added=1
-        fi
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'ok installed'; }
+has_arch() { [ "$1" = "$(dpkg --print-architecture)" ] || dpkg --print-foreign-architectures | grep -qx "$1"; }
+
+# missing_of GROUP: sets missing and missing_archs to what GROUP lacks on this machine.
+missing_of() {
+    group_deps "$1"
+    missing=() missing_archs=()
+    local p a
+    for a in "${want_archs[@]}"; do has_arch "$a" || missing_archs+=("$a"); done
+    for p in "${want[@]}"; do installed "$p" || missing+=("$p"); done
+}
+
+# deps GROUP...: install what the groups lack (architectures first, then one apt-get install).
+deps() {
+    local names=() g a
+    [ $# -gt 0 ] || set -- all
+    for g in "$@"; do
+        if [ "$g" = all ]; then names+=("${groups[@]}"); else names+=("$g"); fi
     done
-    [ "$added" -eq 0 ] || "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    local want=()
-    for a in "$@"; do for p in "${pkgs_multiarch[@]}"; do want+=("$p:$a"); done; done
-    need "${want[@]}"
+    local pkgs=() archs=()
+    for g in "${names[@]}"; do
+        missing_of "$g"
+        pkgs+=("${missing[@]}")
+        archs+=("${missing_archs[@]}")
+    done
+    if [ ${#pkgs[@]} -eq 0 ] && [ ${#archs[@]} -eq 0 ]; then
+        echo "q3d: the Debian packages for $* are installed"
+        return 0
+    fi
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    for a in $(printf '%s\n' "${archs[@]}" | sort -u); do
+        echo "q3d: adding the Debian architecture $a (dpkg --add-architecture $a)"
+        "${sudo[@]}" dpkg --add-architecture "$a"
+    done
+    mapfile -t pkgs < <(printf '%s\n' "${pkgs[@]}" | sort -u)
+    echo "q3d: installing Debian packages for $*: ${pkgs[*]}"
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${pkgs[@]}"
+}
+
+# require GROUP: stop, naming the command that installs them, when GROUP's packages are missing.
+require() {
+    missing_of "$1"
+    [ ${#missing[@]} -eq 0 ] && [ ${#missing_archs[@]} -eq 0 ] && return 0
+    echo "q3d: ./build.sh $cmd needs Debian packages that are not installed:" >&2
+    [ ${#missing_archs[@]} -eq 0 ] || echo "  the Debian architectures ${missing_archs[*]} (dpkg --add-architecture)" >&2
+    [ ${#missing[@]} -eq 0 ] || echo "  ${missing[*]}" >&2
+    echo "q3d: install them with: ./build.sh deps $1" >&2
+    exit 1
+}
+
+# run_release PROGRAM ARGS...: build apps/PROGRAM in the release preset (no tests) and run it from the
+# caller's folder.
+run_release() {
+    local program=$1; shift
+    cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$root/build/release" -j "$jobs" --target "$program"
+    cd "$here" && exec "$root/build/release/apps/$program/$program" "$@"
 }
 
 preset_build() {  # preset [targets...]
@@ -73,56 +136,54 @@ cmd=${1:-help}
 [ $# -gt 0 ] && shift
 cd "$root"
 case "$cmd" in
+deps)
+    deps "$@"
+    ;;
 demo)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}"
-    cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
-    cmake --build "$root/build/release" -j "$jobs" --target q3d-sim
-    cd "$here" && exec "$root/build/release/apps/q3d-sim/q3d-sim" "$@"
+    deps demo
+    run_release q3d-sim "$@"
     ;;
 test)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}"
+    deps test
     preset_build dev
     ctest --preset dev
     ;;
 sanitize)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}"
+    require sanitize
     preset_build sanitize
     ctest --preset sanitize
     ;;
 firmware)
-    need "${pkgs_build[@]}" "${pkgs_firmware[@]}"
+    require firmware
     for p in cortex-m0 cortex-m4f; do
         preset_build "$p"
         bash "$root/tests/firmware/check_objects.sh" "$root/build/$p"
     done
     ;;
 examples)
-    need "${pkgs_build[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    require examples
     preset_build dev q3d_example_firmware
     bash "$root/examples/firmware/run_qemu.sh" "$root"
     ;;
 cross)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_cross[@]}" "${pkgs_firmware[@]}"
-    need_arch arm64 armhf
+    require cross
     bash "$root/tests/firmware/check_cross.sh" "$root"
     ;;
 pi)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_pi[@]}"
-    cmake --preset release -S "$root" -DQ3D_BUILD_TESTS=OFF -DQ3D_BUILD_BENCH=OFF >/dev/null
-    cmake --build "$root/build/release" -j "$jobs" --target q3d-pi
-    cd "$here" && exec "$root/build/release/apps/q3d-pi/q3d-pi" "$@"
+    require pi
+    run_release q3d-pi "$@"
     ;;
 fuzz)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_fuzz[@]}"
+    require fuzz
     preset_build fuzz
     bash "$root/tests/fuzz/run_fuzzers.sh" "$root/build/fuzz" "${1:-30}"
     ;;
 m0-bench)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    require bench
     bash "$root/bench/m0/run.sh" "$root"
     ;;
 m0-profile)
-    need "${pkgs_build[@]}" "${pkgs_sim[@]}" "${pkgs_test[@]}" "${pkgs_firmware[@]}" qemu-system-arm
+    require bench
     [ -f "$root/build/m0-bench/meshes/m0_icosphere.hpp" ] || bash "$root/bench/m0/run.sh" "$root"
     bash "$root/bench/m0/profile.sh" "$root" "$@"
     ;;

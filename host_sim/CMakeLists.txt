@@ -7,8 +7,8 @@ endif()
 find_path(Q3D_STB_IMAGE_WRITE stb_image_write.h PATH_SUFFIXES stb)
 if(NOT STB_FOUND OR NOT Q3D_STB_IMAGE_WRITE)
   message(FATAL_ERROR
-    "q3d-sim needs stb_image_write.h and libstb from Debian's libstb-dev: apt-get install libstb-dev "
-    "(or configure with -DQ3D_BUILD_HOST_SIM=OFF)")
+    "the host library and q3d-sim need stb_image_write.h and libstb from Debian's libstb-dev: "
+    "./build.sh deps demo installs it (or configure with -DQ3D_BUILD_HOST_SIM=OFF)")
 endif()
 
 file(GLOB_RECURSE Q3D_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

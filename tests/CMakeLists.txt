@@ -1,4 +1,8 @@
-find_package(GTest REQUIRED)
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "the tests need GoogleTest (Debian's libgtest-dev, libgmock-dev): ./build.sh deps test "
+    "installs them; or configure with -DQ3D_BUILD_TESTS=OFF")
+endif()
 include(GoogleTest)
 
 # q3d_test(name sources...): one GoogleTest executable registered with CTest.

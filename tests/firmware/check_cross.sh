@@ -13,7 +13,7 @@ cmake --build "$native" -j "$jobs" --target q3d_firmware_scene
 "$native/tests/firmware/q3d_firmware_scene" > "$native/hashes.txt"
 status=0
 for preset in aarch64 armhf; do
-    cmake --preset "$preset" -S "$root" >/dev/null
+    cmake --preset "$preset" -S "$root" -DQ3D_BUILD_TESTS=ON >/dev/null  # the port's tests too
     cmake --build "$root/build/$preset" -j "$jobs" --target q3d_firmware_scene q3d_firmware_api
     emu=qemu-aarch64; [ "$preset" = armhf ] && emu=qemu-arm
     "$emu" "$root/build/$preset/tests/firmware/q3d_firmware_scene" > "$root/build/$preset/hashes.txt"
@@ -23,7 +23,7 @@ for preset in aarch64 armhf; do
         echo "cross: $preset DIFFERS from x86-64"; status=1
     fi
 done
-# The Linux port and q3d-pi (issue 11): built for aarch64 and armhf against the multiarch libgpiod (and
+# The Linux port and q3d-pi: built for aarch64 and armhf against the multiarch libgpiod (and
 # the 2.2.4 test copy beside the repo when there), port tests under qemu-user, and the --dry-run glass of
 # three frames bit-identical to x86-64's.
 pi_targets=(q3d-pi q3d_panel_linux q3d_panel_gpio_v1 q3d_panel_driver)

@@ -8,7 +8,7 @@ set -euo pipefail
 build=$1
 nm=arm-none-eabi-nm
 size=arm-none-eabi-size
-command -v $nm >/dev/null || { echo "check_objects: $nm not found (apt-get install binutils-arm-none-eabi)"; exit 1; }
+command -v $nm >/dev/null || { echo "check_objects: $nm not found (./build.sh deps firmware)"; exit 1; }
 
 objdir=$(mktemp -d)
 trap 'rm -rf "$objdir"' EXIT

@@ -1,4 +1,4 @@
-# The math core's tests (issue 2): exhaustive over 16-bit inputs, boundary sets and seeded sweeps
+# The math core's tests: exhaustive over 16-bit inputs, boundary sets and seeded sweeps
 # (env Q3D_SEED replays a sweep), plus q3d_math_report, which prints docs/fixed-point.md's table.
 
 # The measurements shared by the tests and the report.

@@ -1,4 +1,4 @@
-# Panel drivers, the bus contract, the virtual panel and the Linux transport (issue 6).
+# Panel drivers, the bus contract, the virtual panel and the Linux transport.
 if(NOT TARGET q3d_ports OR NOT TARGET q3d_host)
   message(STATUS "q3d: tests/panel needs ports and host_sim: skipped")
   return()
