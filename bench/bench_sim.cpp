@@ -19,6 +19,7 @@
 #include "scenes/assets.hpp"
 #include "scenes/scenes.hpp"
 #include "q3d/band.hpp"
+#include "q3d/shade/select.hpp"
 
 namespace {
 

@@ -1,15 +1,26 @@
 // host_sim/render/draw_modes.hpp - one frame of a scene_setup in a shading mode, through lib/.
 //
 // draw_mode() picks the kernel once per draw (with_scene_features on the scene's needs) and calls the
-// mode's shade::draw_* with the caller's caches; the tradeoff timer and render() both use it, so the
-// time measured is the time of exactly what render() draws.
+// mode's shade::draw_* with the caller's caches; the tradeoff timer, render(), q3d-pi, the tests and
+// the benchmarks all use it, so the time measured is the time of exactly what render() draws.
+//
+// The kernels behind it (every mode x feature set x pixel format) are the heaviest code of the build,
+// so they are compiled once, in the library: draw_mode.cpp instantiates draw_mode for the formats of
+// Q3D_SIM_HOST_FORMATS, and draw_mode_<mode>.cpp each mode's kernels (draw_in_mode.hpp), five files
+// that build in parallel. A caller includes only the declarations below and compiles no kernel.
 #pragma once
 #include <vector>
 
+#include "q3d/depth.hpp"
+#include "q3d/pixel.hpp"
 #include "q3d/shade/draw.hpp"
+#include "q3d/target.hpp"
 #include "render/render.hpp"
-#include "render/scene_features.hpp"
 #include "render/scene_setup.hpp"
+
+// The pixel formats draw_mode is instantiated for: the simulator's four, and the big-endian RGB565 of
+// the panels (q3d-pi, tests/panel).
+#define Q3D_SIM_HOST_FORMATS(X) X(rgb565) X(rgb565_be) X(rgb888) X(gray8) X(rgb666)
 
 namespace q3d::sim {
 
@@ -38,27 +49,15 @@ struct mode_params {
 mode_params mode_params_of(const render_options& o);
 scene_params scene_params_of(const render_options& o);
 
-template <class Target, class Depth>
-status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
-                 vertex_caches& vc) {
-    return with_scene_features(s.lt.features, [&](auto f) -> status {
-        constexpr unsigned F = decltype(f)::value;
-        constexpr int NV = shade::smooth_varyings<F>;
-        switch (mp.mode) {
-        case shading_mode::flat:
-            return shade::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, vc.get<0>());
-        case shading_mode::gouraud:
-            return shade::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, vc.get<3>());
-        case shading_mode::phong:
-            return shade::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, vc.get<NV>());
-        case shading_mode::combined:
-            return shade::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.k, vc.get<NV>());
-        case shading_mode::adaptive:
-            return shade::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.budget_q8,
-                                           mp.adaptive_k_max, vc.get<shade::adaptive_varyings<F>>());
-        }
-        return status::bad_argument;
-    });
-}
+// One frame in mode mp.mode into a framebuffer of F (depth may be null); status::bad_argument for an
+// unknown mode. F is one of Q3D_SIM_HOST_FORMATS.
+template <class F>
+status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, framebuffer<F>& target,
+                 depth_buffer* depth, vertex_caches& vc);
+
+// The same in the mode M (draw_mode_<mode>.cpp).
+template <shading_mode M, class F>
+status draw_in_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, framebuffer<F>& target,
+                    depth_buffer* depth, vertex_caches& vc);
 
 } // namespace q3d::sim

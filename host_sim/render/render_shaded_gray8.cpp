@@ -1,8 +1,0 @@
-// host_sim/render/render_shaded_gray8.cpp - render_shaded in gray8 (render_shaded.hpp: one pixel format a file).
-#include "render/render_shaded.hpp"
-
-namespace q3d::sim {
-
-template bool render_shaded<gray8>(const scene_setup&, const render_options&, image_rgb&, std::string&);
-
-} // namespace q3d::sim
