@@ -4,9 +4,9 @@
 //
 // Two-sided kernels are instantiated only for a viewer at infinity (features 0..3: specular and point
 // lights either way), which is every scene the viewer builds: instantiating all eight would double the
-// kernels render.cpp compiles (about 2.5 times its compile time under the sanitizers). A two-sided
-// scene with a local viewer gets the kernel without the bit, which draw_checks.hpp refuses with
-// status::unsupported: an error, never a one-sided image.
+// kernels draw_mode_<mode>.cpp compile (about 2.5 times their compile time under the sanitizers). A
+// two-sided scene with a local viewer gets the kernel without the bit, which draw_checks.hpp refuses
+// with status::unsupported: an error, never a one-sided image.
 #pragma once
 #include <type_traits>
 
