@@ -1,4 +1,4 @@
-# The Linux transport (spidev + libgpiod) and q3d-pi, against the target's libgpiod as pkg-config finds
+# The Linux transport (spidev + libgpiod), against the target's libgpiod as pkg-config finds
 # it: the build machine's natively, the multiarch libgpiod-dev:arm64 / :armhf when cross compiling (the
 # toolchain files point pkg-config at the target's .pc files). The libgpiod API changed completely in
 # 2.0: the major version picks the code path (Q3D_GPIOD_MAJOR).
@@ -7,7 +7,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
 # What to install for the target: libgpiod-dev natively, libgpiod-dev:ARCH when cross compiling.
-set(q3d_gpiod_pkg libgpiod-dev)
+set(q3d_gpiod_pkg "libgpiod-dev: ./build.sh deps pi")
 if(CMAKE_CROSSCOMPILING)
   set(q3d_deb_arch ${CMAKE_SYSTEM_PROCESSOR})
   if(CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
@@ -15,15 +15,15 @@ if(CMAKE_CROSSCOMPILING)
   elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
     set(q3d_deb_arch armhf)
   endif()
-  set(q3d_gpiod_pkg "libgpiod-dev:${q3d_deb_arch} (dpkg --add-architecture ${q3d_deb_arch}; apt-get update first)")
+  set(q3d_gpiod_pkg "libgpiod-dev:${q3d_deb_arch}: ./build.sh deps cross")
 endif()
 if(NOT PkgConfig_FOUND)
-  message(STATUS "q3d: pkg-config not found: q3d_port_linux and q3d-pi are not built (apt-get install pkg-config ${q3d_gpiod_pkg})")
+  message(STATUS "q3d: pkg-config not found: q3d_port_linux and q3d-pi are not built (pkg-config, ${q3d_gpiod_pkg})")
   return()
 endif()
 pkg_check_modules(Q3D_GPIOD QUIET IMPORTED_TARGET libgpiod)
 if(NOT Q3D_GPIOD_FOUND)
-  message(STATUS "q3d: libgpiod for ${CMAKE_SYSTEM_PROCESSOR} not found by pkg-config: q3d_port_linux and q3d-pi are not built (apt-get install ${q3d_gpiod_pkg})")
+  message(STATUS "q3d: libgpiod for ${CMAKE_SYSTEM_PROCESSOR} not found by pkg-config: q3d_port_linux and q3d-pi are not built (${q3d_gpiod_pkg})")
   return()
 endif()
 string(REGEX MATCH "^[0-9]+" Q3D_GPIOD_MAJOR "${Q3D_GPIOD_VERSION}")
@@ -73,4 +73,3 @@ if(Q3D_BUILD_TESTS AND EXISTS "${Q3D_LIBGPIOD2_DIR}/include/gpiod.h")
 elseif(Q3D_BUILD_TESTS)
   message(STATUS "q3d: ${Q3D_LIBGPIOD2_DIR} not found: the libgpiod 2.x path is tested only where libgpiod 2.x is installed")
 endif()
-# q3d-pi (q3d-pi/) needs the host library, configured after ports/: the top-level CMakeLists adds it.
