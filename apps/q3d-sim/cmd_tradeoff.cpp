@@ -131,6 +131,10 @@ int cmd_tradeoff(int argc, char** argv) {
         image_rgb reference;
         if (!render_reference(setup, reference, err)) return fail(err);
         for (const tradeoff_mode& m : modes) {
+            if (!mode_serves(m, setup)) {
+                progress.step(++done);
+                continue;
+            }
             tradeoff_row row;
             row.scene = scenes[si];
             if (!measure_mode(setup, m, frames, reference, row, err)) return fail(err);

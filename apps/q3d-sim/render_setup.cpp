@@ -1,6 +1,8 @@
 // apps/q3d-sim/render_setup.cpp - the render options shared by render, animate and the demo.
 #include "render_setup.hpp"
 
+#include <iterator>
+
 #include "mesh_io/closed.hpp"
 #include "mesh_io/load.hpp"
 #include "render/blank.hpp"
@@ -12,9 +14,10 @@ namespace q3d::sim {
 void add_render_options(arg_parser& p, render_request& r, bool with_view) {
     p.choice_option("--scene", scene_names(), "built-in scene to render", &r.scene);
     p.string_option("--mesh", "FILE", "render an OBJ or STL file instead of a scene", &r.mesh_file);
-    p.choice_option("--shading", {"flat", "gouraud", "phong", "combined", "adaptive"}, "shading method",
+    p.choice_option("--shading", {std::begin(shading_mode_names), std::end(shading_mode_names)},
+                    "shading method (rows_combined: combined along screen rows; directional lights only)",
                     &r.shading);
-    p.int_option("--k", "N", "combined shading: exact values every 2^N pixels", &r.k, 0, 8);
+    p.int_option("--k", "N", "combined and rows_combined shading: exact values every 2^N pixels", &r.k, 0, 8);
     p.double_option("--budget", "LSB", "adaptive shading: error budget in LSB of an 8-bit channel", &r.budget,
                     0.0, 255.0);
     p.size_option("--size", "image size in pixels", &r.width, &r.height, max_image_side);
@@ -54,8 +57,11 @@ int check_render_request(const arg_parser& p, render_request& r) {
     if (r.view == "overdraw" && r.reference) return p.usage_error("--view overdraw counts lib/ fragments; drop --reference");
     if (r.reference && p.given("--format") && r.format != "rgb888")
         return p.usage_error("--reference renders rgb888 only; drop --format " + r.format);
-    if (p.given("--k") && r.shading != "combined")
+    if (p.given("--k") && r.shading != "combined" && r.shading != "rows_combined")
         return p.usage_error("--k sets combined shading's segments; add --shading combined");
+    if (r.shading == "rows_combined" && (!r.no_point_light || r.local_viewer))
+        return p.usage_error("--shading rows_combined lights with directional lights and a viewer at infinity: add "
+                             "--no-point-light and drop --local-viewer");
     if (p.given("--budget") && r.shading != "adaptive")
         return p.usage_error("--budget sets adaptive shading's error budget; use --shading adaptive");
     for (const char* o : {"--yaw", "--pitch", "--roll", "--distance", "--fov"}) r.camera_given |= p.given(o);
@@ -65,9 +71,8 @@ int check_render_request(const arg_parser& p, render_request& r) {
 
 render_options to_render_options(const render_request& r, const host_mesh& mesh) {
     render_options o;
-    const char* shadings[] = {"flat", "gouraud", "phong", "combined", "adaptive"};
-    for (int i = 0; i < 5; ++i)
-        if (r.shading == shadings[i]) o.shading = static_cast<shading_mode>(i);
+    for (int i = 0; i < shading_mode_count; ++i)
+        if (r.shading == shading_mode_names[i]) o.shading = static_cast<shading_mode>(i);
     o.format = r.format == "rgb565"   ? pixel_format::rgb565
                : r.format == "rgb666" ? pixel_format::rgb666
                : r.format == "gray8"  ? pixel_format::gray8

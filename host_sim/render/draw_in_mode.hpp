@@ -22,6 +22,10 @@ status draw_in_mode(const scene_setup& s, const draw_config& cfg, const mode_par
         } else if constexpr (M == shading_mode::combined) {
             return shade::draw_combined<Features>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.k,
                                                   vc.get<NV>());
+        } else if constexpr (M == shading_mode::rows_combined) {
+            shade::rows_buffer& rows = vc.rows_for(target.width(), target.height(), s.mesh.triangle_count);
+            return shade::draw_rows_combined<Features>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, rows, mp.k,
+                                                       vc.get<3>());
         } else {
             return shade::draw_adaptive<Features>(s.mesh, s.st, cfg, s.lt, s.spec, target, depth, mp.budget_q8,
                                                   mp.adaptive_k_max, vc.get<shade::adaptive_varyings<Features>>());
@@ -40,3 +44,4 @@ status draw_in_mode(const scene_setup& s, const draw_config& cfg, const mode_par
 #define Q3D_SIM_DRAW_IN_MODE_PHONG(F) Q3D_SIM_DRAW_IN_MODE_FOR(phong, F)
 #define Q3D_SIM_DRAW_IN_MODE_COMBINED(F) Q3D_SIM_DRAW_IN_MODE_FOR(combined, F)
 #define Q3D_SIM_DRAW_IN_MODE_ADAPTIVE(F) Q3D_SIM_DRAW_IN_MODE_FOR(adaptive, F)
+#define Q3D_SIM_DRAW_IN_MODE_ROWS_COMBINED(F) Q3D_SIM_DRAW_IN_MODE_FOR(rows_combined, F)

@@ -13,6 +13,8 @@ status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params
     case shading_mode::phong: return draw_in_mode<shading_mode::phong>(s, cfg, mp, target, depth, vc);
     case shading_mode::combined: return draw_in_mode<shading_mode::combined>(s, cfg, mp, target, depth, vc);
     case shading_mode::adaptive: return draw_in_mode<shading_mode::adaptive>(s, cfg, mp, target, depth, vc);
+    case shading_mode::rows_combined:
+        return draw_in_mode<shading_mode::rows_combined>(s, cfg, mp, target, depth, vc);
     }
     return status::bad_argument;
 }

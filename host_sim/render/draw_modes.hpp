@@ -14,6 +14,7 @@
 #include "q3d/depth.hpp"
 #include "q3d/pixel.hpp"
 #include "q3d/shade/draw.hpp"
+#include "q3d/shade/rows.hpp"
 #include "q3d/target.hpp"
 #include "render/render.hpp"
 #include "render/scene_setup.hpp"
@@ -24,12 +25,33 @@
 
 namespace q3d::sim {
 
-// Vertex caches for each varying count the modes use (mesh.vertex_count entries each).
+// Vertex caches for each varying count the modes use (mesh.vertex_count entries each), and the rows
+// pass's memory (shade/rows.hpp), sized on first use by rows_for.
 struct vertex_caches {
     std::vector<clip_vertex<0>> c0;
     std::vector<clip_vertex<3>> c3;
     std::vector<clip_vertex<6>> c6;
+    std::vector<std::int16_t> row_normals;
+    std::vector<std::uint16_t> row_surfaces, row_triangles;
+    shade::rows_buffer rows;
     explicit vertex_caches(std::size_t n) : c0(n), c3(n), c6(n) {}
+    // A rows_buffer over the whole w x h frame with a slot for each of `triangles`.
+    shade::rows_buffer& rows_for(int w, int h, std::uint32_t triangles) {
+        const std::size_t px = std::size_t(w) * std::size_t(h);
+        if (row_surfaces.size() < px) {
+            row_normals.assign(3 * px, 0);
+            row_surfaces.assign(px, 0);
+        }
+        if (row_triangles.size() < 3 * std::size_t(triangles)) row_triangles.assign(3 * std::size_t(triangles), 0);
+        rows.normals = row_normals.data();
+        rows.surfaces = row_surfaces.data();
+        rows.triangles = reinterpret_cast<std::uint16_t(*)[3]>(row_triangles.data());
+        rows.width = w;
+        rows.height = h;
+        rows.y0 = 0;
+        rows.capacity = int(triangles < std::uint32_t(shade::rows_max_slots) ? triangles : std::uint32_t(shade::rows_max_slots));
+        return rows;
+    }
     template <int NV>
     clip_vertex<NV>* get() {
         if constexpr (NV == 0) return c0.data();

@@ -10,7 +10,10 @@
 
 namespace q3d::sim {
 
-enum class shading_mode { flat, gouraud, phong, combined, adaptive };
+enum class shading_mode { flat, gouraud, phong, combined, adaptive, rows_combined };
+// The modes' names on the command line and in csv files, in the enum's order.
+inline constexpr const char* shading_mode_names[] = {"flat", "gouraud", "phong", "combined", "adaptive", "rows_combined"};
+inline constexpr int shading_mode_count = 6;
 enum class pixel_format { rgb565, rgb888, gray8, rgb666 };
 enum class view_mode { shaded, overdraw, depth, normals };
 

@@ -33,7 +33,12 @@ std::vector<tradeoff_mode> tradeoff_modes() {
         std::snprintf(l, sizeof l, "a%g", b);
         add(l, "adaptive", shading_mode::adaptive, -1, b);
     }
+    for (int k = 1; k <= 6; ++k) add("r" + std::to_string(k), "rows_combined", shading_mode::rows_combined, k, -1);
     return v;
+}
+
+bool mode_serves(const tradeoff_mode& m, const scene_setup& s) {
+    return m.params.mode != shading_mode::rows_combined || !shade::needs_position(s.lt.features);
 }
 
 bool measure_mode(const scene_setup& s, const tradeoff_mode& m, int frames, const image_rgb& reference,

@@ -1,6 +1,8 @@
 // host_sim/render/tradeoff.hpp - the speed/accuracy measurement behind `q3d-sim tradeoff`.
 //
-// The modes measured: flat, gouraud, phong, combined k = 1..6, adaptive at 0.5, 1, 2, 4, 8 LSB.
+// The modes measured: flat, gouraud, phong, combined k = 1..6, adaptive at 0.5, 1, 2, 4, 8 LSB, and
+// rows_combined k = 1..6 (shade/rows.hpp) where the scene's lighting lets it (mode_serves: no point
+// light, no local viewer).
 // measure_mode() draws one mode `frames` times into an RGB888 framebuffer with a depth buffer (each
 // frame: clear colour and depth, then the draw; the vertex cache is reused), reports the median
 // frame time (the thread's CPU time, so other load on the machine does not inflate it), and compares
@@ -24,6 +26,9 @@ struct tradeoff_mode {
 };
 
 std::vector<tradeoff_mode> tradeoff_modes();
+
+// Whether the scene's lighting can be drawn in the mode (rows_combined stores no positions).
+bool mode_serves(const tradeoff_mode& m, const scene_setup& s);
 
 struct tradeoff_row {
     std::string scene;

@@ -222,7 +222,9 @@ TEST(SimCli, TradeoffTakesTheLights) {
             ASSERT_EQ(f.size(), 9u) << line;
             phong = f[5] + "," + f[7];
         }
-        EXPECT_EQ(rows, 14) << lights;  // flat, gouraud, phong, combined k=1..6, adaptive at 5 budgets
+        // flat, gouraud, phong, combined k=1..6, adaptive at 5 budgets; rows_combined k=1..6 without the
+        // point light (the rows pass stores no positions)
+        EXPECT_EQ(rows, std::string(lights).find("--no-point-light") != std::string::npos ? 20 : 14) << lights;
         phong_rows.push_back(phong);
     }
     for (std::size_t i = 1; i < phong_rows.size(); ++i)
