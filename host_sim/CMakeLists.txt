@@ -10,6 +10,17 @@ if(NOT STB_FOUND OR NOT Q3D_STB_IMAGE_WRITE)
     "(or configure with -DQ3D_BUILD_HOST_SIM=OFF)")
 endif()
 
+# Mesh files of every format through assimp; simplification, vertex cache order and levels of detail
+# through meshoptimizer (host side only: lib/ never sees either).
+find_package(assimp CONFIG QUIET)
+find_package(meshoptimizer CONFIG QUIET)
+if(NOT assimp_FOUND OR NOT meshoptimizer_FOUND)
+  message(FATAL_ERROR
+    "q3d-sim needs assimp and meshoptimizer from Debian's libassimp-dev and libmeshoptimizer-dev: "
+    "apt-get install libassimp-dev libmeshoptimizer-dev (for a cross build, the packages of the target "
+    "architecture, e.g. libassimp-dev:arm64; or configure with -DQ3D_BUILD_HOST_SIM=OFF)")
+endif()
+
 file(GLOB_RECURSE Q3D_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER Q3D_HOST_SOURCES EXCLUDE REGEX "/cli/")
 file(GLOB Q3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -30,7 +41,7 @@ endforeach()
 
 add_library(q3d_host STATIC ${Q3D_HOST_SOURCES} ${Q3D_ASSET_SOURCES})
 target_include_directories(q3d_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3d_host PUBLIC q3d::q3d PkgConfig::STB)
+target_link_libraries(q3d_host PUBLIC q3d::q3d PkgConfig::STB PRIVATE assimp::assimp meshoptimizer::meshoptimizer)
 if(TARGET q3d_ports)
   target_link_libraries(q3d_host PUBLIC q3d_ports)
 endif()

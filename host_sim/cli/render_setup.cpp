@@ -11,7 +11,10 @@ namespace q3d::sim {
 
 void add_render_options(arg_parser& p, render_request& r, bool with_view) {
     p.choice_option("--scene", scene_names(), "built-in scene to render", &r.scene);
-    p.string_option("--mesh", "FILE", "render an OBJ or STL file instead of a scene", &r.mesh_file);
+    p.string_option("--mesh", "FILE",
+                    "render a mesh file instead of a scene (glTF, FBX, COLLADA, PLY, 3DS, OFF, OBJ, STL, ...)",
+                    &r.mesh_file);
+    add_mesh_file_options(p, r.file);
     p.choice_option("--shading", {"flat", "gouraud", "phong", "combined", "adaptive"}, "shading method",
                     &r.shading);
     p.int_option("--k", "N", "combined shading: exact values every 2^N pixels", &r.k, 0, 8);
@@ -58,7 +61,10 @@ int check_render_request(const arg_parser& p, render_request& r) {
         return p.usage_error("--k sets combined shading's segments; add --shading combined");
     if (p.given("--budget") && r.shading != "adaptive")
         return p.usage_error("--budget sets adaptive shading's error budget; use --shading adaptive");
+    for (const char* o : {"--meshes", "--loader", "--crease", "--max-triangles", "--max-error"})
+        if (p.given(o) && r.mesh_file.empty()) return p.usage_error(std::string(o) + " reads a mesh file; add --mesh FILE");
     for (const char* o : {"--yaw", "--pitch", "--roll", "--distance", "--fov"}) r.camera_given |= p.given(o);
+    r.quiet = p.quiet();
     r.camera_given |= r.axis != "y";
     return -1;
 }
@@ -101,9 +107,7 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
 
 bool load_request_mesh(const render_request& r, host_mesh& mesh, std::string& err) {
     if (r.mesh_file.empty()) return make_scene_mesh(r.scene, r.seed, mesh, err);
-    std::vector<std::string> warnings;
-    const bool ok = load_mesh(r.mesh_file, mesh, warnings, err);
-    for (const std::string& w : warnings) warn(w);
+    const bool ok = load_mesh_file(r.mesh_file, r.file, r.quiet, mesh, err);
     if (ok && !mesh.colors.empty())
         warn(r.mesh_file + ": the vertex colours are ignored: the shading uses the material's colour");
     return ok;

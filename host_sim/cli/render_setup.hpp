@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/args.hpp"
+#include "cli/mesh_options.hpp"
 #include "render/render.hpp"
 #include "scenes/host_mesh.hpp"
 
@@ -29,6 +30,8 @@ struct render_request {
     bool local_viewer = false;
     int fill_lights = 0;
     bool no_point_light = false;
+    mesh_file_request file;  // how --mesh is read and reduced
+    bool quiet = false;
 };
 
 // The largest image side accepted (the rasterizer's viewport limit is the library's business; this only
@@ -36,7 +39,7 @@ struct render_request {
 inline constexpr int max_image_side = 4096;
 
 // Register --scene --mesh --shading --k --budget --size --format --band --cull --seed --reference, the
-// camera (add_camera_options), and --view when `with_view`.
+// mesh file's options (mesh_options.hpp), the camera (add_camera_options), and --view when `with_view`.
 void add_render_options(arg_parser& p, render_request& r, bool with_view);
 // --yaw --pitch --roll --distance --fov (render, animate and panel).
 void add_camera_options(arg_parser& p, render_request& r);

@@ -1,11 +1,13 @@
 // host_sim/mesh_io/fit.cpp - fit a raw mesh into q2_14 with 16-bit indices (see fit.hpp for the steps).
 #include "mesh_io/fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <unordered_map>
 
+#include "mesh_io/mesh_opt.hpp"
 #include "mesh_io/normals.hpp"
 #include "mesh_io/weld.hpp"
 
@@ -107,10 +109,62 @@ std::string short_number(double v) {
     return buf;
 }
 
+// The triangles of the used corners after welding by `map`; those that lose a corner are counted in
+// `dropped`.
+std::vector<std::uint32_t> triangles_of(const std::vector<std::uint32_t>& corner, const std::vector<std::uint32_t>& map,
+                                        std::size_t& dropped) {
+    std::vector<std::uint32_t> tris;
+    dropped = 0;
+    for (std::size_t t = 0; t + 2 < corner.size(); t += 3) {
+        const std::uint32_t a = map[corner[t]], b = map[corner[t + 1]], d = map[corner[t + 2]];
+        if (a == b || b == d || a == d) {
+            ++dropped;
+            continue;
+        }
+        tris.insert(tris.end(), {a, b, d});
+    }
+    return tris;
+}
+
+// Simplifies (mesh_opt.hpp) until the used vertices fit 16-bit indices, then keeps only those: each
+// round aims at the triangle count the last round's vertices-per-triangle ratio says fits, with 5 %
+// spare. Returns the simplifier's error; `verts` stays above the budget when the simplifier stalls.
+double simplify_into_budget(std::vector<qvertex>& verts, std::vector<std::uint32_t>& tris) {
+    std::vector<float> xyz(verts.size() * 3);
+    for (std::size_t i = 0; i < verts.size(); ++i)
+        for (int k = 0; k < 3; ++k) xyz[i * 3 + std::size_t(k)] = verts[i].p[k];
+    double error = 0;
+    std::vector<std::uint32_t> kept = tris;
+    std::size_t used = verts.size();
+    for (int round = 0; round < 8 && used > max_mesh_vertices; ++round) {
+        const double ratio = double(kept.size() / 3) / double(used);
+        const std::size_t target = static_cast<std::size_t>(double(max_mesh_vertices) * 0.95 * ratio);
+        const std::size_t before = kept.size();
+        kept = simplify_triangles(xyz, kept, std::max<std::size_t>(target, 1), 0, error);
+        std::vector<char> seen(verts.size(), 0);
+        used = 0;
+        for (std::uint32_t v : kept) used += seen[v] ? 0 : (seen[v] = 1);
+        if (kept.size() == before) break;
+    }
+    if (used > max_mesh_vertices) return error;
+    std::vector<std::uint32_t> new_index(verts.size(), ~0u);
+    std::vector<qvertex> compact;
+    for (std::uint32_t& v : kept) {
+        if (new_index[v] == ~0u) {
+            new_index[v] = static_cast<std::uint32_t>(compact.size());
+            compact.push_back(verts[v]);
+        }
+        v = new_index[v];
+    }
+    verts.swap(compact);
+    tris.swap(kept);
+    return error;
+}
+
 } // namespace
 
 bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::vector<std::string>& warnings,
-              std::string& err) {
+              std::string& err, double crease_degrees) {
     out = host_mesh{};
     bool file_normals = !in.corner_normals.empty() && in.corner_normals.size() == in.triangles.size();
     for (std::size_t i = 0; file_normals && i < in.corner_normals.size(); ++i) {
@@ -171,29 +225,28 @@ bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::
     std::vector<qvertex> verts;
     int step = 1;
     std::vector<std::uint32_t> map = weld_on_grid(fine, step, verts);
-    const std::size_t before_clustering = verts.size();
-    while (verts.size() > max_mesh_vertices && step < 16384) {
-        step *= 2;
-        map = weld_on_grid(fine, step, verts);
-    }
-    if (verts.size() > max_mesh_vertices) {  // distinct file normals or colours kept the count up: drop them
-        for (qvertex& q : fine) q.n[0] = q.n[1] = q.n[2] = q.c[0] = q.c[1] = q.c[2] = 0;
-        file_normals = colours = false;
-        warnings.push_back(name + ": the file's normals and colours were dropped to reduce the vertex count; "
-                                  "normals computed");
-        for (step = 1, map = weld_on_grid(fine, step, verts); verts.size() > max_mesh_vertices && step < 16384;)
-            map = weld_on_grid(fine, step *= 2, verts);
-    }
-
+    const std::size_t before_reduction = verts.size();
     std::size_t dropped = 0;
-    for (std::size_t t = 0; t + 2 < u.corner.size(); t += 3) {
-        const std::uint32_t a = map[u.corner[t]], b = map[u.corner[t + 1]], d = map[u.corner[t + 2]];
-        if (a == b || b == d || a == d) {
-            ++dropped;
-            continue;
+    std::vector<std::uint32_t> tris = triangles_of(u.corner, map, dropped);
+    double simplifier_error = -1;  // >= 0: the simplifier reduced the mesh to the 16-bit budget
+    if (verts.size() > max_mesh_vertices) simplifier_error = simplify_into_budget(verts, tris);
+    if (verts.size() > max_mesh_vertices) {  // the simplifier could not: vertex clustering
+        simplifier_error = -1;
+        while (verts.size() > max_mesh_vertices && step < 16384) {
+            step *= 2;
+            map = weld_on_grid(fine, step, verts);
         }
-        for (std::uint32_t k : {a, b, d}) out.indices.push_back(static_cast<std::uint16_t>(k));
+        if (verts.size() > max_mesh_vertices) {  // distinct file normals or colours kept the count up: drop them
+            for (qvertex& q : fine) q.n[0] = q.n[1] = q.n[2] = q.c[0] = q.c[1] = q.c[2] = 0;
+            file_normals = colours = false;
+            warnings.push_back(name + ": the file's normals and colours were dropped to reduce the vertex count; "
+                                      "normals computed");
+            for (step = 1, map = weld_on_grid(fine, step, verts); verts.size() > max_mesh_vertices && step < 16384;)
+                map = weld_on_grid(fine, step *= 2, verts);
+        }
+        tris = triangles_of(u.corner, map, dropped);
     }
+    for (std::uint32_t k : tris) out.indices.push_back(static_cast<std::uint16_t>(k));
     if (out.indices.empty()) {
         err = located(name, 0, "every triangle collapsed to a line or point when fitted into 16 bits");
         return false;
@@ -203,11 +256,20 @@ bool fit_mesh(const raw_mesh& in, const std::string& name, host_mesh& out, std::
         for (const qvertex& v : verts) out.colors.insert(out.colors.end(), {v.c[0], v.c[1], v.c[2]});
     if (file_normals)
         for (const qvertex& v : verts) out.normals.insert(out.normals.end(), {v.n[0], v.n[1], v.n[2]});
-    else
+    else if (!(crease_degrees > 0 && compute_creased_normals(out, crease_degrees, max_mesh_vertices))) {
+        if (crease_degrees > 0)
+            warnings.push_back(name + ": the crease angle would need more than " + std::to_string(max_mesh_vertices) +
+                               " vertices; the normals are smooth everywhere");
         compute_normals(out);
+    }
 
-    if (step > 1)
-        warnings.push_back(name + ": " + std::to_string(before_clustering) + " vertices exceed the " +
+    if (simplifier_error >= 0)
+        warnings.push_back(name + ": " + std::to_string(before_reduction) + " vertices exceed the " +
+                           std::to_string(max_mesh_vertices) + " that 16-bit indices reach; simplified to " +
+                           std::to_string(verts.size()) + " vertices and " + std::to_string(out.indices.size() / 3) +
+                           " triangles (error " + short_number(simplifier_error * 100) + " % of the model's size)");
+    else if (step > 1)
+        warnings.push_back(name + ": " + std::to_string(before_reduction) + " vertices exceed the " +
                            std::to_string(max_mesh_vertices) + " that 16-bit indices reach; vertices were clustered on a grid of " +
                            std::to_string(step) + "/16384 of the model's half-size, leaving " + std::to_string(verts.size()) +
                            " vertices and " + std::to_string(out.indices.size() / 3) + " triangles");

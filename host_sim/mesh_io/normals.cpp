@@ -1,8 +1,10 @@
 // host_sim/mesh_io/normals.cpp - area-weighted vertex normals from the fitted integer positions.
 #include "mesh_io/normals.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "q3d/geometry/normals.hpp"
@@ -55,6 +57,76 @@ void compute_normals(host_mesh& mesh) {
         mesh.positions.data(), static_cast<std::uint32_t>(vcount), mesh.indices.data(),
         static_cast<std::uint32_t>(mesh.indices.size() / 3), mesh.normals.data(), scratch.data());
     if (s != q3d::status::ok) compute_normals_double(mesh);
+}
+
+} // namespace q3d::sim
+
+namespace q3d::sim {
+
+namespace {
+
+struct face_normal {
+    double x, y, z;  // the cross product of the q2_14 edges: its length is twice the area
+};
+
+face_normal face_of(const host_mesh& m, std::size_t t) {
+    const auto& p = m.positions;
+    const std::size_t a = m.indices[t * 3], b = m.indices[t * 3 + 1], c = m.indices[t * 3 + 2];
+    const double e1[3] = {double(p[b * 3] - p[a * 3]), double(p[b * 3 + 1] - p[a * 3 + 1]), double(p[b * 3 + 2] - p[a * 3 + 2])};
+    const double e2[3] = {double(p[c * 3] - p[a * 3]), double(p[c * 3 + 1] - p[a * 3 + 1]), double(p[c * 3 + 2] - p[a * 3 + 2])};
+    return {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+}
+
+double length(const face_normal& n) { return std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z); }
+
+} // namespace
+
+bool compute_creased_normals(host_mesh& mesh, double crease_degrees, std::size_t max_vertices) {
+    const std::size_t vcount = mesh.positions.size() / 3, tcount = mesh.indices.size() / 3;
+    std::vector<face_normal> faces(tcount);
+    for (std::size_t t = 0; t < tcount; ++t) faces[t] = face_of(mesh, t);
+    std::vector<std::vector<std::uint32_t>> around(vcount);
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) around[mesh.indices[i]].push_back(static_cast<std::uint32_t>(i / 3));
+    const double cos_limit = std::cos(crease_degrees * 3.14159265358979323846 / 180.0);
+    // Per corner: the vertex and its normal; corners with equal (vertex, normal) share an output vertex.
+    std::vector<std::int16_t> positions, normals;
+    std::vector<std::uint8_t> colours;
+    std::vector<std::uint16_t> indices(mesh.indices.size());
+    std::vector<std::vector<std::pair<std::array<std::int16_t, 3>, std::uint32_t>>> made(vcount);
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+        const std::uint32_t v = mesh.indices[i];
+        const face_normal& own = faces[i / 3];
+        const double own_len = length(own);
+        face_normal sum{0, 0, 0};
+        for (std::uint32_t f : around[v]) {
+            const face_normal& n = faces[f];
+            const double l = length(n);
+            if (f != i / 3 && (own_len == 0 || l == 0 || (n.x * own.x + n.y * own.y + n.z * own.z) < cos_limit * l * own_len))
+                continue;
+            sum = {sum.x + n.x, sum.y + n.y, sum.z + n.z};
+        }
+        const double len = length(sum);
+        const std::array<std::int16_t, 3> q =
+            len == 0 ? std::array<std::int16_t, 3>{0, 0, 16384}
+                     : std::array<std::int16_t, 3>{to_q2_14(sum.x / len), to_q2_14(sum.y / len), to_q2_14(sum.z / len)};
+        std::uint32_t out = ~0u;
+        for (const auto& [n, index] : made[v])
+            if (n == q) out = index;
+        if (out == ~0u) {
+            out = static_cast<std::uint32_t>(positions.size() / 3);
+            if (out >= max_vertices) return false;
+            made[v].push_back({q, out});
+            positions.insert(positions.end(), &mesh.positions[v * 3], &mesh.positions[v * 3] + 3);
+            normals.insert(normals.end(), q.begin(), q.end());
+            if (!mesh.colors.empty()) colours.insert(colours.end(), &mesh.colors[v * 3], &mesh.colors[v * 3] + 3);
+        }
+        indices[i] = static_cast<std::uint16_t>(out);
+    }
+    mesh.positions.swap(positions);
+    mesh.normals.swap(normals);
+    mesh.colors.swap(colours);
+    mesh.indices.swap(indices);
+    return true;
 }
 
 } // namespace q3d::sim

@@ -88,7 +88,7 @@ TEST(SimFit, AllVerticesAtOnePointIsAnError) {
     EXPECT_EQ(err.rfind("dot.obj: ", 0), 0u) << err;
 }
 
-TEST(SimFit, MoreThan65536VerticesAreClustered) {
+TEST(SimFit, MoreThan65536VerticesAreSimplified) {
     // A 400 x 400 grid: 160801 vertices, 320000 triangles.
     raw_mesh m;
     const int n = 400;
@@ -108,7 +108,28 @@ TEST(SimFit, MoreThan65536VerticesAreClustered) {
     for (std::uint16_t i : out.indices) ASSERT_LT(i, out.positions.size() / 3);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_NE(w[0].find("160801 vertices exceed the 65536"), std::string::npos) << w[0];
-    EXPECT_NE(w[0].find("clustered on a grid of"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find("simplified to"), std::string::npos) << w[0];
+    EXPECT_GT(out.indices.size() / 3, 100000u);  // the budget is used, not a fraction of it
+}
+
+TEST(SimFit, ATriangleSoupBeyondTheBudgetStillFits) {
+    // 70000 separate triangles (210000 vertices, no shared edge): whatever reduces them, the result fits
+    // 16-bit indices and keeps triangles.
+    raw_mesh m;
+    for (std::uint32_t t = 0; t < 70000; ++t) {
+        const double x = t % 280, y = double(t / 280);
+        m.positions.insert(m.positions.end(), {{x, y, 0}, {x + 0.8, y, 0}, {x, y + 0.8, 0.1}});
+        m.triangles.insert(m.triangles.end(), {3 * t, 3 * t + 1, 3 * t + 2});
+    }
+    host_mesh out;
+    std::vector<std::string> w;
+    std::string err;
+    ASSERT_TRUE(fit_mesh(m, "soup.stl", out, w, err)) << err;
+    EXPECT_LE(out.positions.size() / 3, 65536u);
+    EXPECT_GT(out.indices.size() / 3, 1000u);
+    for (std::uint16_t i : out.indices) ASSERT_LT(i, out.positions.size() / 3);
+    ASSERT_FALSE(w.empty());
+    EXPECT_NE(w[0].find("210000 vertices exceed the 65536"), std::string::npos) << w[0];
 }
 
 TEST(SimFit, FileNormalsAreNormalisedAndSplitVertices) {

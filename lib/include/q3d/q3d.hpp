@@ -46,6 +46,7 @@
 #include "q3d/draw2d.hpp"
 #include "q3d/fixed.hpp"
 #include "q3d/font.hpp"
+#include "q3d/lod.hpp"
 #include "q3d/mat.hpp"
 #include "q3d/mesh.hpp"
 #include "q3d/normal.hpp"

@@ -1,0 +1,31 @@
+// host_sim/cli/mesh_options.hpp - the options that say how a mesh file is read and reduced, shared by
+// render, animate (--mesh) and meshc: --meshes, --loader, --crease, --max-triangles, --max-error.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "cli/args.hpp"
+#include "mesh_io/load_options.hpp"
+#include "scenes/host_mesh.hpp"
+
+namespace q3d::sim {
+
+struct mesh_file_request {
+    std::string meshes = "all";
+    std::string loader = "auto";
+    double crease = 0;
+    std::uint32_t max_triangles = 0;
+    double max_error = 0;  // percent of the model's size, as typed
+};
+
+void add_mesh_file_options(arg_parser& p, mesh_file_request& r);
+
+mesh_load_options to_load_options(const mesh_file_request& r);
+
+// Load `file` (warnings printed) and, when --max-triangles or --max-error asks, simplify it and print
+// one line: triangles, vertices, the simplifier's error and the PSNR of a 240x240 render against the
+// full mesh's (render/reduction.hpp). False + err.
+bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
+                    std::string& err);
+
+} // namespace q3d::sim
