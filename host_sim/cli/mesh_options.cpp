@@ -36,13 +36,9 @@ mesh_load_options to_load_options(const mesh_file_request& r) {
     return o;
 }
 
-bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
-                    std::string& err) {
+bool reduce_mesh(const std::string& what, const mesh_file_request& r, bool quiet, host_mesh& mesh, std::string& err) {
     const mesh_load_options o = to_load_options(r);
-    std::vector<std::string> warnings;
-    const bool ok = load_mesh(file, o, mesh, warnings, err);
-    for (const std::string& w : warnings) warn(w);
-    if (!ok || (o.max_triangles == 0 && !(o.max_error > 0))) return ok;
+    if (o.max_triangles == 0 && !(o.max_error > 0)) return true;
     double error = 0, psnr = 0;
     host_mesh reduced = mesh;
     reduced.indices = simplified_indices(mesh, o.max_triangles, o.max_error, error);
@@ -51,10 +47,18 @@ bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool qu
     if (!quiet)
         std::printf("%s: simplified to %zu triangles, %zu vertices (from %zu, %zu); error %.3g %% of the size; "
                     "PSNR %.2f dB against the full mesh (240x240 gouraud)\n",
-                    file.c_str(), reduced.indices.size() / 3, reduced.positions.size() / 3, mesh.indices.size() / 3,
+                    what.c_str(), reduced.indices.size() / 3, reduced.positions.size() / 3, mesh.indices.size() / 3,
                     mesh.positions.size() / 3, error * 100, psnr);
     mesh = std::move(reduced);
     return true;
+}
+
+bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
+                    std::string& err) {
+    std::vector<std::string> warnings;
+    const bool ok = load_mesh(file, to_load_options(r), mesh, warnings, err);
+    for (const std::string& w : warnings) warn(w);
+    return ok && reduce_mesh(file, r, quiet, mesh, err);
 }
 
 } // namespace q3d::sim

@@ -22,9 +22,12 @@ void add_mesh_file_options(arg_parser& p, mesh_file_request& r);
 
 mesh_load_options to_load_options(const mesh_file_request& r);
 
-// Load `file` (warnings printed) and, when --max-triangles or --max-error asks, simplify it and print
-// one line: triangles, vertices, the simplifier's error and the PSNR of a 240x240 render against the
-// full mesh's (render/reduction.hpp). False + err.
+// When --max-triangles or --max-error asks, simplify `mesh` and print one line (unless `quiet`) naming
+// `what`: triangles, vertices, the simplifier's error and the PSNR of a 240x240 render against the full
+// mesh's (render/reduction.hpp). False + err.
+bool reduce_mesh(const std::string& what, const mesh_file_request& r, bool quiet, host_mesh& mesh, std::string& err);
+
+// Load `file` (warnings printed), then reduce_mesh. False + err.
 bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
                     std::string& err);
 

@@ -21,14 +21,17 @@ q3d_sim_test(q3d_sim_scenes test_scenes.cpp)
 # meshc: generate headers at build time with the built q3d-sim, compile them into a firmware-style
 # translation unit (no exceptions, no RTTI, lib/ warnings), and check the result against the simulator.
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_command(OUTPUT ${gen}/teapot_flash.hpp ${gen}/bunny_flash.hpp
+add_custom_command(OUTPUT ${gen}/teapot_flash.hpp ${gen}/bunny_flash.hpp ${gen}/bunny_lod.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
   COMMAND q3d-sim meshc --scene teapot --name teapot_flash -o ${gen}/teapot_flash.hpp --quiet
   COMMAND q3d-sim meshc ${PROJECT_SOURCE_DIR}/host_sim/assets/bunny.obj --name bunny_flash
           -o ${gen}/bunny_flash.hpp --quiet
+  COMMAND q3d-sim meshc ${PROJECT_SOURCE_DIR}/host_sim/assets/bunny.obj --lods 3 --name bunny_lod
+          -o ${gen}/bunny_lod.hpp --quiet
   DEPENDS q3d-sim ${PROJECT_SOURCE_DIR}/host_sim/assets/bunny.obj
   COMMENT "meshc: generating firmware mesh headers")
-add_library(q3d_sim_firmware_meshes STATIC firmware_meshes.cpp ${gen}/teapot_flash.hpp ${gen}/bunny_flash.hpp)
+add_library(q3d_sim_firmware_meshes STATIC firmware_meshes.cpp ${gen}/teapot_flash.hpp ${gen}/bunny_flash.hpp
+  ${gen}/bunny_lod.hpp)
 target_include_directories(q3d_sim_firmware_meshes PRIVATE ${gen})
 target_link_libraries(q3d_sim_firmware_meshes PRIVATE q3d::q3d)
 target_compile_options(q3d_sim_firmware_meshes PRIVATE -fno-exceptions -fno-rtti)
@@ -55,3 +58,14 @@ q3d_sim_test(q3d_sim_loader_details test_loader_details.cpp)
 
 # The viewer's camera: unit-independent framing, planar meshes, --cull auto, blank frames explained.
 q3d_sim_test(q3d_sim_framing test_framing.cpp)
+
+# Mesh files through assimp: every format renders or is refused with the file's name and the reason
+# (the FBX / 3DS files are written by assimp's exporter in the test).
+find_package(assimp CONFIG REQUIRED)
+q3d_sim_test(q3d_sim_formats test_formats.cpp)
+target_link_libraries(q3d_sim_formats PRIVATE assimp::assimp)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/formats-scratch)
+target_compile_definitions(q3d_sim_formats PRIVATE Q3D_FORMATS_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/formats-scratch")
+
+# Simplification, vertex-cache order and levels of detail (meshoptimizer), with the PSNR they cost.
+q3d_sim_test(q3d_sim_simplify test_simplify.cpp)

@@ -9,6 +9,7 @@
 #include "firmware_meshes.hpp"
 #include "image/image.hpp"
 #include "mesh_io/load.hpp"
+#include "mesh_io/mesh_opt.hpp"
 #include "mesh_io/meshc.hpp"
 #include "render/render.hpp"
 #include "scenes/scenes.hpp"
@@ -51,16 +52,36 @@ host_mesh bunny_in_simulator() {
     return m;
 }
 
+// meshc writes the triangles in vertex-cache order (mesh_opt.hpp).
+host_mesh cache_ordered(host_mesh m) {
+    order_for_vertex_cache(m);
+    return m;
+}
+
 TEST(SimMeshc, FlashArraysAreTheSimulatorsMesh) {
-    expect_same(from_flash(q3d::test_firmware::teapot()), teapot_in_simulator());
-    expect_same(from_flash(q3d::test_firmware::bunny()), bunny_in_simulator());
+    expect_same(from_flash(q3d::test_firmware::teapot()), cache_ordered(teapot_in_simulator()));
+    expect_same(from_flash(q3d::test_firmware::bunny()), cache_ordered(bunny_in_simulator()));
+}
+
+TEST(SimMeshc, LodLevelsAreNestedPrefixesOfOneVertexArray) {
+    const q3d::mesh* lods = q3d::test_firmware::bunny_lods();
+    ASSERT_EQ(q3d::test_firmware::bunny_lod_count(), 3u);
+    const host_mesh full = bunny_in_simulator();
+    EXPECT_EQ(lods[0].triangle_count, full.indices.size() / 3);
+    EXPECT_EQ(lods[0].vertex_count, full.positions.size() / 3);
+    for (std::uint32_t k = 1; k < 3; ++k) {
+        EXPECT_EQ(lods[k].positions, lods[0].positions);
+        EXPECT_LT(lods[k].vertex_count, lods[k - 1].vertex_count);
+        EXPECT_LE(lods[k].triangle_count, lods[k - 1].triangle_count / 4 + 8);  // a quarter, give or take
+        for (std::uint32_t i = 0; i < 3 * lods[k].triangle_count; ++i) ASSERT_LT(lods[k].indices[i], lods[k].vertex_count);
+    }
 }
 
 TEST(SimMeshc, FlashMeshRendersIdentically) {
     const render_options opt;  // the default mode
     for (const auto& [name, sim, flash] :
-         {std::tuple{"teapot", teapot_in_simulator(), from_flash(q3d::test_firmware::teapot())},
-          std::tuple{"bunny", bunny_in_simulator(), from_flash(q3d::test_firmware::bunny())}}) {
+         {std::tuple{"teapot", cache_ordered(teapot_in_simulator()), from_flash(q3d::test_firmware::teapot())},
+          std::tuple{"bunny", cache_ordered(bunny_in_simulator()), from_flash(q3d::test_firmware::bunny())}}) {
         image_rgb a, b;
         std::string err;
         ASSERT_TRUE(render(sim, opt, a, err)) << name << ": " << err;
