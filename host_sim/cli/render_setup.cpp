@@ -64,6 +64,7 @@ int check_render_request(const arg_parser& p, render_request& r) {
     for (const char* o : {"--meshes", "--loader", "--crease", "--max-triangles", "--max-error"})
         if (p.given(o) && r.mesh_file.empty()) return p.usage_error(std::string(o) + " reads a mesh file; add --mesh FILE");
     for (const char* o : {"--yaw", "--pitch", "--roll", "--distance", "--fov"}) r.camera_given |= p.given(o);
+    for (const char* o : {"--yaw", "--pitch", "--roll"}) r.direction_given |= p.given(o);
     r.quiet = p.quiet();
     r.camera_given |= r.axis != "y";
     return -1;
@@ -97,6 +98,7 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
     o.camera.roll = r.roll;
     o.camera.distance = r.distance;
     o.camera.fov = r.fov;
+    o.camera.face_thin = !r.mesh_file.empty() && !r.direction_given;
     o.seed = r.seed;
     o.reference = r.reference;
     o.local_viewer = r.local_viewer;

@@ -20,6 +20,7 @@ struct render_request {
     std::string axis = "y";
     double yaw = default_mesh_yaw, pitch = default_mesh_pitch, roll = 0, distance = 0, fov = 40;
     bool camera_given = false;  // a camera option or --axis x|z: the orbit camera also for a --scene
+    bool direction_given = false;  // --yaw, --pitch or --roll: the view is the user's, no face-on turn
     std::string view = "shaded";
     int k = 3;
     double budget = 1.0;

@@ -2,6 +2,7 @@
 #include "render/blank.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "q3d/geometry/transform.hpp"
@@ -58,7 +59,12 @@ void classify(const host_mesh& m, const scene_setup& s, const std::uint16_t* t, 
         sy[i] = p[i].y / p[i].w * hh;
     }
     const double area = ((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0])) / 2;
-    if (std::fabs(area) < 1.0 / 256) ++c.edge_on;  // below the 1/16-pixel subpixel grid's cell
+    double longest = 0;  // the longest edge, pixels
+    for (int i = 0; i < 3; ++i)
+        longest = std::fmax(longest, std::hypot(sx[(i + 1) % 3] - sx[i], sy[(i + 1) % 3] - sy[i]));
+    // Smaller than a pixel first: a far model's triangles have almost no area whatever their angle.
+    if (longest < 1) ++c.tiny;
+    else if (2 * std::fabs(area) / longest < 0.5) ++c.edge_on;  // thinner than half a pixel across
     else if (area < 0 && s.cfg.raster.cull == cull_mode::back) ++c.culled;
     else if (std::fabs(area) < 0.5) ++c.tiny;
     else ++c.visible;
@@ -90,34 +96,53 @@ std::size_t drawn_pixels(const image_rgb& img) {
 
 bool looks_blank(std::size_t drawn, std::size_t total) { return drawn <= 4 && drawn * 10000 <= total; }
 
-std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c) {
+namespace {
+
+// "of N triangles, ...; try ..." for the warnings.
+std::string census_text(const frame_census& c) {
     std::string parts;
     add_part(parts, c.culled, "back faces culled");
     add_part(parts, c.outside, "outside the view");
+    add_part(parts, c.tiny, "smaller than a pixel");
     add_part(parts, c.edge_on, "seen edge-on");
     add_part(parts, c.degenerate, "degenerate (collinear corners)");
-    add_part(parts, c.tiny, "smaller than a pixel");
     add_part(parts, c.visible, "facing the camera");
     std::string tries;
     if (c.culled) tries += "; --cull none or --cull auto (faces wound clockwise?)";
+    if (c.tiny) tries += "; a larger --size or a smaller --distance";
     if (c.edge_on) tries += "; another view, e.g. --yaw 35 --pitch 30 (a planar mesh seen edge-on)";
     if (c.outside) tries += "; --distance 0 (frame the bounding sphere) or other --yaw/--pitch";
-    if (c.tiny) tries += "; a larger --size or a smaller --distance";
     if (c.degenerate == c.triangles) tries += "; the file has no triangle with area: check it in a modeller";
-    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): of " +
-           std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts) +
+    return "of " + std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts) +
            (tries.empty() ? "" : "; try" + tries.substr(1));
+}
+
+} // namespace
+
+std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c) {
+    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): " + census_text(c);
+}
+
+bool looks_sparse(std::size_t drawn, std::size_t total) { return drawn * 100 < total; }
+
+std::string sparse_message(const std::string& what, std::size_t drawn, std::size_t total, const frame_census& c) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.2g", 100.0 * double(drawn) / double(total ? total : 1));
+    return what + ": the model covers " + std::to_string(drawn) + " of " + std::to_string(total) + " pixels (" + share +
+           " %, under 1 %): " + census_text(c);
 }
 
 std::string blank_warning(const std::string& what, const host_mesh& mesh, const render_options& opt,
                           const image_rgb& img) {
-    const std::size_t drawn = drawn_pixels(img);
-    if (!looks_blank(drawn, img.pixels.size())) return {};
+    const std::size_t drawn = drawn_pixels(img), total = img.pixels.size();
+    const bool blank = looks_blank(drawn, total);
+    if (!blank && !looks_sparse(drawn, total)) return {};
     frame_census c;
     std::string err;
     if (!census_of(mesh, opt, c, err))
-        return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn); " + err;
-    return blank_message(what, drawn, c);
+        return what + ": the frame is " + (blank ? "blank" : "almost empty") + " (" + std::to_string(drawn) +
+               " pixels drawn); " + err;
+    return blank ? blank_message(what, drawn, c) : sparse_message(what, drawn, total, c);
 }
 
 } // namespace q3d::sim

@@ -1,6 +1,6 @@
 // host_sim/render/blank.hpp - never a silent blank: when a frame draws no pixel (or almost none), say
-// why - every triangle culled, outside the view, seen edge-on, degenerate or below a pixel - and what to
-// try.
+// why - every triangle culled, outside the view, below a pixel, seen edge-on or degenerate - and what to
+// try; the same for a frame under 1 % drawn.
 #pragma once
 #include <cstddef>
 #include <string>
@@ -10,14 +10,16 @@
 
 namespace q3d::sim {
 
-// Where each triangle of a frame goes (the first class that applies, in this order).
+// Where each triangle of a frame goes (the first class that applies, in this order: degenerate,
+// outside, smaller than a pixel, edge-on, culled, area under half a pixel (tiny too), visible).
 struct frame_census {
     std::size_t triangles = 0;
     std::size_t degenerate = 0;  // collinear or repeated corners in the mesh itself
     std::size_t outside = 0;     // all corners beyond one clip plane (behind the eye, past far, off a side)
-    std::size_t edge_on = 0;     // a real triangle whose projection has no area
+    std::size_t tiny = 0;        // longest projected edge under a pixel, or (after culling) area under half a
+                                 // pixel: may miss every pixel centre
+    std::size_t edge_on = 0;     // a real triangle thinner than half a pixel across (2 area / longest edge)
     std::size_t culled = 0;      // a back face with back-face culling on
-    std::size_t tiny = 0;        // projected area below a pixel: may miss every pixel centre
     std::size_t visible = 0;     // the rest
 };
 
@@ -34,7 +36,13 @@ bool looks_blank(std::size_t drawn, std::size_t total);
 // "what: the frame is blank (...): of N triangles ...; try ..." for a warning line.
 std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c);
 
-// When `img` looks blank, the warning text (with the census); else empty.
+// A frame counts as almost empty when under 1 % of its pixels are drawn.
+bool looks_sparse(std::size_t drawn, std::size_t total);
+
+// "what: the model covers N of M pixels (x %, under 1 %): of N triangles ...; try ...".
+std::string sparse_message(const std::string& what, std::size_t drawn, std::size_t total, const frame_census& c);
+
+// When `img` looks blank or almost empty, the warning text (with the census); else empty.
 std::string blank_warning(const std::string& what, const host_mesh& mesh, const render_options& opt,
                           const image_rgb& img);
 

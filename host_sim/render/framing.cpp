@@ -7,6 +7,7 @@
 #include "q3d/geometry/fit.hpp"
 #include "q3d/geometry/projection.hpp"
 #include "q3d/math/rotation.hpp"
+#include "render/principal.hpp"
 
 namespace q3d::sim {
 
@@ -50,7 +51,8 @@ bool frame_view(const q3d::mesh& m, const camera_params& c, std::uint16_t turn, 
     }
     const mat4 orbit = rotation_z(binary_angle_of(c.roll)) * rotation_x(binary_angle_of(c.pitch)) *
                        rotation_y(binary_angle_of(-c.yaw));
-    out.xf = make_fitted_transform(f, orbit * turn_about(axis, turn), view, proj);
+    const mat4 face = c.face_thin ? face_on_turn(m) : identity4();
+    out.xf = make_fitted_transform(f, orbit * (turn_about(axis, turn) * face), view, proj);
     out.eye_distance = f.distance.raw() / 65536.0;
     return true;
 }

@@ -2,7 +2,7 @@
 // q3d/geometry/fit.hpp) from a yaw, pitch and roll, at a distance in multiples of the bounding radius.
 //
 // The fit reads the mesh's q2_14 positions only, never mesh.scale, so the image does not depend on the
-// file's units. model = R_view * R_turn * fit: the bounding sphere becomes the unit sphere at the
+// file's units. model = R_view * R_turn * R_face * fit (R_face: principal.hpp, identity unless face_thin): the bounding sphere becomes the unit sphere at the
 // origin, turned by `turn` about the model's x, y or z axis, then by yaw (about y: positive moves the
 // camera to the right), pitch (about x: positive looks down on the model) and roll (about the view
 // axis). The eye sits at (0, 0, distance) looking at the origin with a vertical field of view `fov`.
@@ -20,10 +20,12 @@ struct camera_params {
     double yaw = 0, pitch = 0, roll = 0;  // degrees
     double distance = 0;  // multiples of the bounding radius; 0: the sphere fills the view (fit.hpp)
     double fov = 40;      // vertical field of view, degrees (0 < fov < 180)
+    bool face_thin = false;  // a thin mesh turned face-on first (principal.hpp): the default view of a --mesh
 };
 
 // The default view of a --mesh: three-quarter, from the front right and above, so a planar mesh in any
-// axis plane is seen at an angle.
+// axis plane is seen at an angle; with face_thin, relative to a thin mesh's principal axes, so a plate
+// in any plane is too.
 inline constexpr double default_mesh_yaw = 35, default_mesh_pitch = 30;
 // The share of the narrower half of the view the bounding sphere's silhouette spans by default.
 inline constexpr double default_fill = 0.96;

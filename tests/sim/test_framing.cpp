@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "mesh_io/closed.hpp"
 #include "mesh_io/fit.hpp"
 #include "render/blank.hpp"
+#include "render/principal.hpp"
 #include "render/render.hpp"
 #include "scenes/scene_builders.hpp"
 #include "scenes/scenes.hpp"
@@ -172,3 +174,82 @@ TEST(SimFraming, BlankFramesSayWhy) {
 }
 
 } // namespace
+
+namespace {
+
+// A 2 x 2 x 0.02 plate (a closed box) whose thin axis is `n` (unit).
+raw_mesh plate(const double n[3]) {
+    double u[3] = {-n[1], n[0], 0};  // a unit vector across n
+    double len = std::hypot(u[0], u[1]);
+    if (len < 1e-9) {
+        u[0] = 1;
+        u[1] = 0;
+        len = 1;
+    }
+    for (double& x : u) x /= len;
+    const double v[3] = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
+    raw_mesh r;
+    for (int i = 0; i < 8; ++i) {
+        const double a = i & 1 ? 1 : -1, b = i & 2 ? 1 : -1, c = i & 4 ? 0.01 : -0.01;
+        r.positions.push_back({a * u[0] + b * v[0] + c * n[0], a * u[1] + b * v[1] + c * n[1], a * u[2] + b * v[2] + c * n[2]});
+    }
+    // The box's faces, counter-clockwise from outside (u, v, n right-handed).
+    r.triangles = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    return r;
+}
+
+} // namespace
+
+TEST(SimFraming, ThinMeshesAreSeenFaceOnInEveryOrientation) {
+    render_options o = mesh_view(64);
+    std::size_t fewest_plain = 64 * 64, fewest_faced = 64 * 64;
+    for (int i = 0; i < 24; ++i)
+        for (int j = 0; j <= 12; ++j) {
+            const double az = i * M_PI / 12, el = (j - 6) * M_PI / 12;
+            const double n[3] = {std::cos(el) * std::cos(az), std::sin(el), std::cos(el) * std::sin(az)};
+            const host_mesh m = fitted(plate(n));
+            o.camera.face_thin = false;
+            fewest_plain = std::min(fewest_plain, drawn_pixels(rendered(m, o)));
+            o.camera.face_thin = true;
+            fewest_faced = std::min(fewest_faced, drawn_pixels(rendered(m, o)));
+        }
+    EXPECT_LT(fewest_plain, 64u * 64u / 10);  // some orientation is (nearly) edge-on in the plain view
+    EXPECT_GT(fewest_faced, 64u * 64u / 4);   // face-on: a quarter of the frame or more, always
+}
+
+TEST(SimFraming, StandardScenesAreNotThin) {
+    for (const std::string& s : {"teapot", "bunny", "cube", "sphere", "torus", "icosphere"}) {
+        host_mesh m;
+        std::string err;
+        ASSERT_TRUE(make_scene_mesh(s, 1, m, err)) << err;
+        EXPECT_FALSE(is_thin(principal_axes_of(m.view()))) << s;
+    }
+}
+
+TEST(SimFraming, AFarModelIsSmallerThanAPixelNotEdgeOn) {
+    host_mesh teapot;
+    std::string err;
+    ASSERT_TRUE(make_scene_mesh("teapot", 1, teapot, err)) << err;
+    render_options far = mesh_view(240);
+    far.camera.distance = 1000;
+    const image_rgb img = rendered(teapot, far);
+    const std::string why = blank_warning("far.png", teapot, far, img);
+    EXPECT_NE(why.find("smaller than a pixel"), std::string::npos) << why;
+    EXPECT_EQ(why.find("edge-on"), std::string::npos) << why;
+}
+
+TEST(SimFraming, AFrameUnderOnePercentWarnsWithTheCause) {
+    render_options o = mesh_view(240);
+    o.camera.distance = 60;  // the bunny about 1/20 of the frame across: some pixels, under 1 %
+    host_mesh bunny;
+    std::string err;
+    ASSERT_TRUE(make_scene_mesh("bunny", 1, bunny, err)) << err;
+    const image_rgb img = rendered(bunny, o);
+    const std::size_t drawn = drawn_pixels(img);
+    ASSERT_GT(drawn, 4u);
+    ASSERT_LT(drawn * 100, img.pixels.size());
+    const std::string why = blank_warning("small.png", bunny, o, img);
+    EXPECT_NE(why.find("under 1 %"), std::string::npos) << why;
+    EXPECT_NE(why.find("of 3674 triangles"), std::string::npos) << why;
+    EXPECT_NE(why.find("smaller than a pixel"), std::string::npos) << why;
+}
