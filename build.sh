@@ -20,13 +20,13 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 # Packages by purpose (the README lists why each is needed).
 pkgs_build=(cmake ninja-build g++ pkg-config)
-pkgs_sim=(libstb-dev)
+pkgs_sim=(libstb-dev libassimp-dev libmeshoptimizer-dev)
 pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
 pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
 pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user qemu-system-arm)
 pkgs_fuzz=(clang libclang-rt-dev)
 # The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch).
-pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev)
+pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev libassimp-dev libmeshoptimizer-dev)
 pkgs_pi=(libgpiod-dev)
 
 need() {

@@ -47,6 +47,14 @@ bool report_lods(const lod_chain& chain, std::string& err) {
     return true;
 }
 
+// A built-in scene, reduced as asked, in vertex-cache order (what load_mesh_file gives for a file).
+bool load_scene_for_meshc(const std::string& scene, std::uint32_t seed, const mesh_file_request& req, bool quiet,
+                          host_mesh& mesh, std::string& err) {
+    if (!make_scene_mesh(scene, seed, mesh, err) || !reduce_mesh("scene " + scene, req, quiet, mesh, err)) return false;
+    order_for_vertex_cache(mesh);
+    return true;
+}
+
 } // namespace
 
 int cmd_meshc(int argc, char** argv) {
@@ -79,9 +87,9 @@ int cmd_meshc(int argc, char** argv) {
 
     host_mesh mesh;
     std::string err;
-    const bool loaded = file.empty() ? make_scene_mesh(scene, seed, mesh, err) && reduce_mesh("scene " + scene, req, p.quiet(), mesh, err)
-                                     : load_mesh_file(file, req, p.quiet(), mesh, err);
-    if (!loaded) return fail(err);
+    if (!(file.empty() ? load_scene_for_meshc(scene, seed, req, p.quiet(), mesh, err)
+                       : load_mesh_file(file, req, p.quiet(), mesh, err)))  // both in vertex-cache order
+        return fail(err);
     if (!mesh.scale_note.empty()) warn(mesh.scale_note);
     const std::string source = file.empty() ? "scene " + scene : file;
     std::size_t bytes = 0;
@@ -91,7 +99,6 @@ int cmd_meshc(int argc, char** argv) {
         if (!p.quiet() && !report_lods(chain, err)) return fail(err);
         text = mesh_lods_header(chain, name, source, bytes);
     } else {
-        order_for_vertex_cache(mesh);
         text = mesh_header(mesh, name, source, bytes);
     }
     if (!write_text_file(out, text, err)) return fail(err);

@@ -42,7 +42,7 @@ bool reduce_mesh(const std::string& what, const mesh_file_request& r, bool quiet
     double error = 0, psnr = 0;
     host_mesh reduced = mesh;
     reduced.indices = simplified_indices(mesh, o.max_triangles, o.max_error, error);
-    if (!reduction_psnr(mesh, reduced.indices, reduction_view(mesh), 1.0, psnr, err)) return false;
+    if (!quiet && !reduction_psnr(mesh, reduced.indices, reduction_view(mesh), 1.0, psnr, err)) return false;
     drop_unused_vertices(reduced);
     if (!quiet)
         std::printf("%s: simplified to %zu triangles, %zu vertices (from %zu, %zu); error %.3g %% of the size; "
@@ -58,7 +58,9 @@ bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool qu
     std::vector<std::string> warnings;
     const bool ok = load_mesh(file, to_load_options(r), mesh, warnings, err);
     for (const std::string& w : warnings) warn(w);
-    return ok && reduce_mesh(file, r, quiet, mesh, err);
+    if (!ok || !reduce_mesh(file, r, quiet, mesh, err)) return false;
+    order_for_vertex_cache(mesh);  // what meshc writes, so render --mesh draws the header's triangles
+    return true;
 }
 
 } // namespace q3d::sim

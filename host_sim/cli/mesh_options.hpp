@@ -22,12 +22,13 @@ void add_mesh_file_options(arg_parser& p, mesh_file_request& r);
 
 mesh_load_options to_load_options(const mesh_file_request& r);
 
-// When --max-triangles or --max-error asks, simplify `mesh` and print one line (unless `quiet`) naming
-// `what`: triangles, vertices, the simplifier's error and the PSNR of a 240x240 render against the full
-// mesh's (render/reduction.hpp). False + err.
+// When --max-triangles or --max-error asks, simplify `mesh` and (unless `quiet`: then no render either)
+// print one line naming `what`: triangles, vertices, the simplifier's error and the PSNR of a 240x240
+// render against the full mesh's (render/reduction.hpp). False + err.
 bool reduce_mesh(const std::string& what, const mesh_file_request& r, bool quiet, host_mesh& mesh, std::string& err);
 
-// Load `file` (warnings printed), then reduce_mesh. False + err.
+// Load `file` (warnings printed), reduce_mesh, then order_for_vertex_cache (mesh_opt.hpp): the mesh
+// meshc writes. False + err.
 bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
                     std::string& err);
 

@@ -64,7 +64,8 @@ void classify(const host_mesh& m, const scene_setup& s, const std::uint16_t* t, 
         longest = std::fmax(longest, std::hypot(sx[(i + 1) % 3] - sx[i], sy[(i + 1) % 3] - sy[i]));
     // Smaller than a pixel first: a far model's triangles have almost no area whatever their angle.
     if (longest < 1) ++c.tiny;
-    else if (2 * std::fabs(area) / longest < 0.5) ++c.edge_on;  // thinner than half a pixel across
+    else if (const double across = 2 * std::fabs(area) / longest; across < 2 && across * 8 < longest)
+        ++c.edge_on;  // a sliver: under 2 pixels across and 8 times longer than wide, so (nearly) edge-on
     else if (area < 0 && s.cfg.raster.cull == cull_mode::back) ++c.culled;
     else if (std::fabs(area) < 0.5) ++c.tiny;
     else ++c.visible;

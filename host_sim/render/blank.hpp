@@ -18,7 +18,8 @@ struct frame_census {
     std::size_t outside = 0;     // all corners beyond one clip plane (behind the eye, past far, off a side)
     std::size_t tiny = 0;        // longest projected edge under a pixel, or (after culling) area under half a
                                  // pixel: may miss every pixel centre
-    std::size_t edge_on = 0;     // a real triangle thinner than half a pixel across (2 area / longest edge)
+    std::size_t edge_on = 0;     // a real triangle seen (nearly) edge-on: under 2 pixels across (2 area /
+                                 // longest edge) and 8 times longer than that
     std::size_t culled = 0;      // a back face with back-face culling on
     std::size_t visible = 0;     // the rest
 };

@@ -337,3 +337,57 @@ TEST(SimCli, Rgb666RendersAndTheIli9488GlassHasSixBits) {
 }
 
 } // namespace
+
+namespace {
+
+const char* const cube_off_text =
+    "OFF\n8 6 0\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n"
+    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+
+} // namespace
+
+TEST(SimCli, AnyFormatRendersOrIsRefusedWithTheReason) {
+    write_file(scratch() + "/cube.off", cube_off_text);
+    const result r = run("render --mesh cube.off --size 32x32 -o cube-off.png");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    const result m = run("meshc cube.off --crease 30 --name cube_off -o cube_off.hpp");
+    EXPECT_EQ(m.code, 0) << m.err;
+    EXPECT_NE(m.out.find("24 vertices, 12 triangles"), std::string::npos) << m.out;
+    write_file(scratch() + "/broken.dae", "<COLLADA><library");
+    const result bad = run("render --mesh broken.dae -o broken.png");
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_NE(bad.err.find("q3d-sim: broken.dae: assimp cannot read it: "), std::string::npos) << bad.err;
+    const result usage = run("render --scene cube --crease 30");
+    EXPECT_EQ(usage.code, 2);
+    EXPECT_NE(usage.err.find("--crease reads a mesh file"), std::string::npos) << usage.err;
+}
+
+TEST(SimCli, SimplifyAndLevelsReportTheirCost) {
+    const result r = run("render --mesh " + std::string(Q3D_SOURCE_DIR) +
+                         "/host_sim/assets/bunny.obj --max-triangles 1000 --size 32x32 -o small-bunny.png");
+    EXPECT_EQ(r.code, 0) << r.err;
+    for (const char* s : {"simplified to 1000 triangles", "(from 3674, 1839)", "% of the size", "dB against the full mesh"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s << " in " << r.out;
+    const result lods = run("meshc --scene bunny --lods 3 --name bunny3 -o bunny3.hpp");
+    EXPECT_EQ(lods.code, 0) << lods.err;
+    for (const char* s : {"level 0: 3674 triangles", "level 1: ", "level 2: ", "at 0.25 of the 240x240 frame"})
+        EXPECT_NE(lods.out.find(s), std::string::npos) << s << " in " << lods.out;
+    const std::string h = slurp(scratch() + "/bunny3.hpp");
+    for (const char* s : {"inline constexpr std::uint32_t bunny3_lod_count = 3;", "inline constexpr q3d::mesh bunny3_lods[3]",
+                          "bunny3_lod2_indices", "inline constexpr q3d::mesh bunny3 = bunny3_lods[0];"})
+        EXPECT_NE(h.find(s), std::string::npos) << s;
+}
+
+TEST(SimCli, AThinMeshIsSeenFaceOnByDefault) {
+    // A plate 0.3 degrees from edge-on: a blank frame (or a dotted line) explained as edge-on, and the
+    // plate itself in the default view.
+    write_file(scratch() + "/tilted.obj",
+               "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
+    const result plain = run("render --mesh tilted.obj --yaw 89.7 --pitch 0 --size 240x240 -o tilted-plain.png");
+    EXPECT_EQ(plain.code, 0) << plain.err;
+    EXPECT_NE(plain.err.find("2 seen edge-on"), std::string::npos) << plain.err;
+    const result faced = run("render --mesh tilted.obj --size 240x240 -o tilted.png");
+    EXPECT_EQ(faced.code, 0) << faced.err;
+    EXPECT_TRUE(faced.err.empty()) << faced.err;
+}
