@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "q3d/geometry/transform.hpp"
@@ -99,8 +100,13 @@ bool looks_blank(std::size_t drawn, std::size_t total) { return drawn <= 4 && dr
 
 namespace {
 
-// "of N triangles, ...; try ..." for the warnings.
-std::string census_text(const frame_census& c) {
+const char* const try_culled = "--cull none or --cull auto (faces wound clockwise?)";
+const char* const try_tiny = "a larger --size or a smaller --distance";
+const char* const try_edge_on = "another view, e.g. --yaw 35 --pitch 30 (a planar mesh seen edge-on)";
+const char* const try_outside = "--distance 0 (frame the bounding sphere) or other --yaw/--pitch";
+
+// The triangles' classes, "of N triangles, 3 culled, ...".
+std::string census_parts(const frame_census& c) {
     std::string parts;
     add_part(parts, c.culled, "back faces culled");
     add_part(parts, c.outside, "outside the view");
@@ -108,20 +114,34 @@ std::string census_text(const frame_census& c) {
     add_part(parts, c.edge_on, "seen edge-on");
     add_part(parts, c.degenerate, "degenerate (collinear corners)");
     add_part(parts, c.visible, "facing the camera");
+    return "of " + std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts);
+}
+
+// A blank frame: what to try for every class that took triangles.
+std::string blank_tries(const frame_census& c) {
     std::string tries;
-    if (c.culled) tries += "; --cull none or --cull auto (faces wound clockwise?)";
-    if (c.tiny) tries += "; a larger --size or a smaller --distance";
-    if (c.edge_on) tries += "; another view, e.g. --yaw 35 --pitch 30 (a planar mesh seen edge-on)";
-    if (c.outside) tries += "; --distance 0 (frame the bounding sphere) or other --yaw/--pitch";
+    if (c.culled) tries += std::string("; ") + try_culled;
+    if (c.tiny) tries += std::string("; ") + try_tiny;
+    if (c.edge_on) tries += std::string("; ") + try_edge_on;
+    if (c.outside) tries += std::string("; ") + try_outside;
     if (c.degenerate == c.triangles) tries += "; the file has no triangle with area: check it in a modeller";
-    return "of " + std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts) +
-           (tries.empty() ? "" : "; try" + tries.substr(1));
+    return tries.empty() ? "" : "; try" + tries.substr(1);
+}
+
+// An almost empty frame draws something, so back faces are culled as usual: what to try for the
+// largest of the classes that shrink the picture.
+std::string sparse_tries(const frame_census& c) {
+    const std::pair<std::size_t, const char*> causes[] = {{c.tiny, try_tiny}, {c.edge_on, try_edge_on}, {c.outside, try_outside}};
+    const auto* most = &causes[0];
+    for (const auto& k : causes)
+        if (k.first > most->first) most = &k;
+    return most->first == 0 ? "" : std::string("; try ") + most->second;
 }
 
 } // namespace
 
 std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c) {
-    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): " + census_text(c);
+    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): " + census_parts(c) + blank_tries(c);
 }
 
 bool looks_sparse(std::size_t drawn, std::size_t total) { return drawn * 100 < total; }
@@ -130,7 +150,7 @@ std::string sparse_message(const std::string& what, std::size_t drawn, std::size
     char share[32];
     std::snprintf(share, sizeof share, "%.2g", 100.0 * double(drawn) / double(total ? total : 1));
     return what + ": the model covers " + std::to_string(drawn) + " of " + std::to_string(total) + " pixels (" + share +
-           " %, under 1 %): " + census_text(c);
+           " %, under 1 %): " + census_parts(c) + sparse_tries(c);
 }
 
 std::string blank_warning(const std::string& what, const host_mesh& mesh, const render_options& opt,
