@@ -92,7 +92,7 @@ std::vector<opt> table(options& o, bool& help) {
         {"--chip", "NAME|LABEL|PATH", "gpiochip (default: found by label pinctrl-rp1/-bcm2711/-bcm2835)", text(o.chip)},
         {"--board", "NAME", "pins and panel of a known module or HAT ('--board list' prints them)", text(o.board)},
         {"--scene", "NAME", "built-in scene (default teapot)", text(o.scene)},
-        {"--mesh", "FILE", "an OBJ or STL file instead of a scene", text(o.mesh)},
+        {"--mesh", "FILE", "a mesh file (glTF, FBX, COLLADA, PLY, OFF, OBJ, STL, ...) instead of a scene", text(o.mesh)},
         {"--shading", "MODE", "flat, gouraud, phong, combined, adaptive (default)",
          [&o](const char* s) { return one_of(s, {"flat", "gouraud", "phong", "combined", "adaptive"}, o.shading); }},
         {"--k", "N", "combined shading: exact values every 2^N pixels (default 3)", integer(o.k, 0, 8)},
