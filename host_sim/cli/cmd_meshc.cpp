@@ -47,11 +47,11 @@ bool report_lods(const lod_chain& chain, std::string& err) {
     return true;
 }
 
-// A built-in scene, reduced as asked, in vertex-cache order (what load_mesh_file gives for a file).
+// A built-in scene, reduced as asked, in vertex-cache order unless --keep-order (as load_mesh_file).
 bool load_scene_for_meshc(const std::string& scene, std::uint32_t seed, const mesh_file_request& req, bool quiet,
                           host_mesh& mesh, std::string& err) {
     if (!make_scene_mesh(scene, seed, mesh, err) || !reduce_mesh("scene " + scene, req, quiet, mesh, err)) return false;
-    order_for_vertex_cache(mesh);
+    if (!req.keep_order) order_for_vertex_cache(mesh);
     return true;
 }
 
@@ -71,6 +71,8 @@ int cmd_meshc(int argc, char** argv) {
     p.string_option("--name", "NAME", "C++ identifier of the mesh (arrays are NAME_positions, ...)", &name);
     p.string_option("--output", "FILE.hpp", "the header to write", &out, 'o');
     add_mesh_file_options(p, req);
+    p.flag("--keep-order", "keep the source's triangle and vertex order (to measure what the cache order changes)",
+           &req.keep_order);
     p.int_option("--lods", "N", "write N levels of detail, each a quarter of the previous one's triangles", &lods, 1,
                  max_lod_levels);
     p.epilog("examples:\n  q3d-sim meshc model.obj --name model -o model.hpp\n"
@@ -94,6 +96,7 @@ int cmd_meshc(int argc, char** argv) {
     const std::string source = file.empty() ? "scene " + scene : file;
     std::size_t bytes = 0;
     std::string text;
+    if (lods > 1 && req.keep_order) return p.usage_error("--lods orders each level for the cache; drop --keep-order");
     if (lods > 1) {
         const lod_chain chain = make_lods(mesh, lods);
         if (!p.quiet() && !report_lods(chain, err)) return fail(err);

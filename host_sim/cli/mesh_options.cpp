@@ -59,7 +59,7 @@ bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool qu
     const bool ok = load_mesh(file, to_load_options(r), mesh, warnings, err);
     for (const std::string& w : warnings) warn(w);
     if (!ok || !reduce_mesh(file, r, quiet, mesh, err)) return false;
-    order_for_vertex_cache(mesh);  // what meshc writes, so render --mesh draws the header's triangles
+    if (!r.keep_order) order_for_vertex_cache(mesh);  // what meshc writes: render --mesh draws the header's order
     return true;
 }
 

@@ -16,6 +16,7 @@ struct mesh_file_request {
     double crease = 0;
     std::uint32_t max_triangles = 0;
     double max_error = 0;  // percent of the model's size, as typed
+    bool keep_order = false;  // meshc --keep-order: the file's triangle and vertex order, not the cache's
 };
 
 void add_mesh_file_options(arg_parser& p, mesh_file_request& r);
@@ -27,8 +28,8 @@ mesh_load_options to_load_options(const mesh_file_request& r);
 // render against the full mesh's (render/reduction.hpp). False + err.
 bool reduce_mesh(const std::string& what, const mesh_file_request& r, bool quiet, host_mesh& mesh, std::string& err);
 
-// Load `file` (warnings printed), reduce_mesh, then order_for_vertex_cache (mesh_opt.hpp): the mesh
-// meshc writes. False + err.
+// Load `file` (warnings printed), reduce_mesh, then order_for_vertex_cache (mesh_opt.hpp) unless
+// keep_order: the mesh meshc writes. False + err.
 bool load_mesh_file(const std::string& file, const mesh_file_request& r, bool quiet, host_mesh& mesh,
                     std::string& err);
 
