@@ -62,7 +62,8 @@ int check_render_request(const arg_parser& p, render_request& r) {
     if (p.given("--budget") && r.shading != "adaptive")
         return p.usage_error("--budget sets adaptive shading's error budget; use --shading adaptive");
     for (const char* o : {"--meshes", "--loader", "--crease", "--max-triangles", "--max-error"})
-        if (p.given(o) && r.mesh_file.empty()) return p.usage_error(std::string(o) + " reads a mesh file; add --mesh FILE");
+        if (p.given(o) && r.mesh_file.empty())
+            return p.usage_error(std::string(o) + " reads a mesh file; add --mesh FILE");
     for (const char* o : {"--yaw", "--pitch", "--roll", "--distance", "--fov"}) r.camera_given |= p.given(o);
     for (const char* o : {"--yaw", "--pitch", "--roll"}) r.direction_given |= p.given(o);
     r.quiet = p.quiet();

@@ -198,7 +198,8 @@ bool parse_with_assimp(std::string_view data, const std::string& name, mesh_sele
         return false;
     }
     const std::size_t dot = name.find_last_of('.');
-    const std::string hint = dot == std::string::npos || name.find('/', dot) != std::string::npos ? "" : name.substr(dot + 1);
+    const bool extension = dot != std::string::npos && name.find('/', dot) == std::string::npos;
+    const std::string hint = extension ? name.substr(dot + 1) : "";
     try {
         Assimp::Importer imp;
         configure(imp);

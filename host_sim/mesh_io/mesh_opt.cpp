@@ -4,6 +4,7 @@
 #include <meshoptimizer.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace q3d::sim {
 
@@ -46,7 +47,8 @@ void number_by_first_use(const std::vector<std::uint32_t>& indices, std::vector<
         }
 }
 
-std::vector<std::uint32_t> renumbered(const std::vector<std::uint32_t>& indices, const std::vector<std::uint32_t>& new_index) {
+std::vector<std::uint32_t> renumbered(const std::vector<std::uint32_t>& indices,
+                                      const std::vector<std::uint32_t>& new_index) {
     std::vector<std::uint32_t> r(indices.size());
     for (std::size_t i = 0; i < indices.size(); ++i) r[i] = new_index[indices[i]];
     return r;
@@ -119,8 +121,13 @@ lod_chain make_lods(const host_mesh& full, int levels) {
     c.error.push_back(0);
     for (int k = 1; k < levels; ++k) {
         double e = 0;
-        const std::vector<std::uint32_t>& prev = level.back();
-        level.push_back(simplify_triangles(xyz, prev, std::max<std::size_t>(prev.size() / 12, 1), 0, e));
+        const std::size_t quarter = std::max<std::size_t>(level.back().size() / 12, 1);  // indices / 3 / 4
+        std::vector<std::uint32_t> next = simplify_triangles(xyz, level.back(), quarter, 0, e);
+        if (next.empty()) {  // collapsed away (a closed surface with too few triangles): repeat the level
+            next = level.back();
+            e = 0;
+        }
+        level.push_back(std::move(next));
         c.error.push_back(std::max(e, c.error.back()));
     }
     const std::size_t vcount = full.positions.size() / 3;

@@ -43,7 +43,8 @@ void order_for_vertex_cache(host_mesh& mesh);
 
 // Levels of detail sharing one vertex array: level 0 is `full`; level k is level k-1 simplified to a
 // quarter of its triangles (the triangle count that keeps the triangles' size in pixels when the
-// projected size halves). Vertices are ordered coarsest level first, so level k uses the first
+// projected size halves); a level the simplifier would leave without triangles repeats the previous
+// one. Vertices are ordered coarsest level first, so level k uses the first
 // `vertex_count[k]` vertices and a firmware transforms only those. Each level's triangles are in
 // vertex-cache order.
 struct lod_chain {

@@ -92,7 +92,8 @@ std::string mesh_header(const host_mesh& m, const std::string& name, const std::
                                                      std::to_string(flash_bytes));
     append_vertices(out, m, name);
     append_array(out, "std::uint16_t", name + "_indices", m.indices);
-    out += "inline constexpr q3d::mesh " + name + " = {\n" + mesh_fields(m, name, name + "_indices", v, t, "    ") + "};\n";
+    out += "inline constexpr q3d::mesh " + name + " = {\n" + mesh_fields(m, name, name + "_indices", v, t, "    ") +
+           "};\n";
     return out;
 }
 

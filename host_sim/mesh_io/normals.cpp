@@ -72,8 +72,11 @@ struct face_normal {
 face_normal face_of(const host_mesh& m, std::size_t t) {
     const auto& p = m.positions;
     const std::size_t a = m.indices[t * 3], b = m.indices[t * 3 + 1], c = m.indices[t * 3 + 2];
-    const double e1[3] = {double(p[b * 3] - p[a * 3]), double(p[b * 3 + 1] - p[a * 3 + 1]), double(p[b * 3 + 2] - p[a * 3 + 2])};
-    const double e2[3] = {double(p[c * 3] - p[a * 3]), double(p[c * 3 + 1] - p[a * 3 + 1]), double(p[c * 3 + 2] - p[a * 3 + 2])};
+    double e1[3], e2[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+        e1[k] = double(p[b * 3 + k] - p[a * 3 + k]);
+        e2[k] = double(p[c * 3 + k] - p[a * 3 + k]);
+    }
     return {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
 }
 
@@ -86,7 +89,8 @@ bool compute_creased_normals(host_mesh& mesh, double crease_degrees, std::size_t
     std::vector<face_normal> faces(tcount);
     for (std::size_t t = 0; t < tcount; ++t) faces[t] = face_of(mesh, t);
     std::vector<std::vector<std::uint32_t>> around(vcount);
-    for (std::size_t i = 0; i < mesh.indices.size(); ++i) around[mesh.indices[i]].push_back(static_cast<std::uint32_t>(i / 3));
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+        around[mesh.indices[i]].push_back(static_cast<std::uint32_t>(i / 3));
     const double cos_limit = std::cos(crease_degrees * 3.14159265358979323846 / 180.0);
     // Per corner: the vertex and its normal; corners with equal (vertex, normal) share an output vertex.
     std::vector<std::int16_t> positions, normals;
@@ -101,8 +105,8 @@ bool compute_creased_normals(host_mesh& mesh, double crease_degrees, std::size_t
         for (std::uint32_t f : around[v]) {
             const face_normal& n = faces[f];
             const double l = length(n);
-            if (f != i / 3 && (own_len == 0 || l == 0 || (n.x * own.x + n.y * own.y + n.z * own.z) < cos_limit * l * own_len))
-                continue;
+            const bool sharp = own_len == 0 || l == 0 || (n.x * own.x + n.y * own.y + n.z * own.z) < cos_limit * l * own_len;
+            if (f != i / 3 && sharp) continue;
             sum = {sum.x + n.x, sum.y + n.y, sum.z + n.z};
         }
         const double len = length(sum);

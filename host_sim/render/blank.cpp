@@ -131,7 +131,8 @@ std::string blank_tries(const frame_census& c) {
 // An almost empty frame draws something, so back faces are culled as usual: what to try for the
 // largest of the classes that shrink the picture.
 std::string sparse_tries(const frame_census& c) {
-    const std::pair<std::size_t, const char*> causes[] = {{c.tiny, try_tiny}, {c.edge_on, try_edge_on}, {c.outside, try_outside}};
+    const std::pair<std::size_t, const char*> causes[] = {
+        {c.tiny, try_tiny}, {c.edge_on, try_edge_on}, {c.outside, try_outside}};
     const auto* most = &causes[0];
     for (const auto& k : causes)
         if (k.first > most->first) most = &k;

@@ -2,8 +2,9 @@
 // q3d/geometry/fit.hpp) from a yaw, pitch and roll, at a distance in multiples of the bounding radius.
 //
 // The fit reads the mesh's q2_14 positions only, never mesh.scale, so the image does not depend on the
-// file's units. model = R_view * R_turn * R_face * fit (R_face: principal.hpp, identity unless face_thin): the bounding sphere becomes the unit sphere at the
-// origin, turned by `turn` about the model's x, y or z axis, then by yaw (about y: positive moves the
+// file's units. model = R_view * R_turn * R_face * fit: the bounding sphere becomes the unit sphere at
+// the origin, turned face-on when face_thin and the mesh is thin (R_face, principal.hpp; else the
+// identity), by `turn` about the model's x, y or z axis, then by yaw (about y: positive moves the
 // camera to the right), pitch (about x: positive looks down on the model) and roll (about the view
 // axis). The eye sits at (0, 0, distance) looking at the origin with a vertical field of view `fov`.
 #pragma once

@@ -374,7 +374,8 @@ TEST(SimCli, SimplifyAndLevelsReportTheirCost) {
     for (const char* s : {"level 0: 3674 triangles", "level 1: ", "level 2: ", "at 0.25 of the 240x240 frame"})
         EXPECT_NE(lods.out.find(s), std::string::npos) << s << " in " << lods.out;
     const std::string h = slurp(scratch() + "/bunny3.hpp");
-    for (const char* s : {"inline constexpr std::uint32_t bunny3_lod_count = 3;", "inline constexpr q3d::mesh bunny3_lods[3]",
+    for (const char* s : {"inline constexpr std::uint32_t bunny3_lod_count = 3;",
+                          "inline constexpr q3d::mesh bunny3_lods[3]",
                           "bunny3_lod2_indices", "inline constexpr q3d::mesh bunny3 = bunny3_lods[0];"})
         EXPECT_NE(h.find(s), std::string::npos) << s;
 }

@@ -191,10 +191,12 @@ raw_mesh plate(const double n[3]) {
     raw_mesh r;
     for (int i = 0; i < 8; ++i) {
         const double a = i & 1 ? 1 : -1, b = i & 2 ? 1 : -1, c = i & 4 ? 0.01 : -0.01;
-        r.positions.push_back({a * u[0] + b * v[0] + c * n[0], a * u[1] + b * v[1] + c * n[1], a * u[2] + b * v[2] + c * n[2]});
+        r.positions.push_back(
+            {a * u[0] + b * v[0] + c * n[0], a * u[1] + b * v[1] + c * n[1], a * u[2] + b * v[2] + c * n[2]});
     }
     // The box's faces, counter-clockwise from outside (u, v, n right-handed).
-    r.triangles = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    r.triangles = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                   2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
     return r;
 }
 

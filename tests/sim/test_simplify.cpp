@@ -29,7 +29,8 @@ std::vector<std::array<std::int16_t, 9>> surface(const host_mesh& m) {
     for (std::size_t t = 0; t < m.indices.size(); t += 3) {
         std::array<std::array<std::int16_t, 3>, 3> c;
         for (int k = 0; k < 3; ++k)
-            for (int j = 0; j < 3; ++j) c[std::size_t(k)][std::size_t(j)] = m.positions[m.indices[t + std::size_t(k)] * 3u + std::size_t(j)];
+            for (int j = 0; j < 3; ++j)
+                c[std::size_t(k)][std::size_t(j)] = m.positions[m.indices[t + std::size_t(k)] * 3u + std::size_t(j)];
         std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
         s.push_back({c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]});
     }
@@ -106,3 +107,13 @@ TEST(SimSimplify, LevelsNestAndEachQuartersTheTriangles) {
 }
 
 } // namespace
+
+TEST(SimSimplify, LevelsNeverLoseEveryTriangle) {
+    host_mesh ico;
+    std::string err;
+    ASSERT_TRUE(make_scene_mesh("icosphere", 1, ico, err)) << err;
+    const lod_chain c = make_lods(ico, 8);  // 80 triangles: the simplifier empties the sphere by level 3
+    ASSERT_EQ(c.indices.size(), 8u);
+    for (std::size_t k = 0; k < 8; ++k) EXPECT_GE(c.indices[k].size(), 3u) << k;
+    EXPECT_EQ(c.indices[7], c.indices[6]);
+}
