@@ -9,6 +9,7 @@
 #include <exception>
 #include <utility>
 
+#include "mesh_io/isolated.hpp"
 #include "mesh_io/weld.hpp"
 
 namespace q3d::sim {
@@ -175,24 +176,27 @@ std::string refusal(const Assimp::Importer& imp) {
 } // namespace
 
 bool read_with_assimp(const std::string& path, mesh_selection meshes, raw_mesh& out, std::vector<std::string>&,
-                      std::string& err) {
-    try {
-        Assimp::Importer imp;
-        configure(imp);
-        const aiScene* s = imp.ReadFile(path, import_flags);
-        if (!s) {
-            err = located(path, 0, refusal(imp));
+                      std::string& err, std::size_t bytes) {
+    const auto work = [&](raw_mesh& m, std::string& e) {
+        try {
+            Assimp::Importer imp;
+            configure(imp);
+            const aiScene* s = imp.ReadFile(path, import_flags);
+            if (!s) {
+                e = located(path, 0, refusal(imp));
+                return false;
+            }
+            return join_scene(*s, path, meshes, m, e);
+        } catch (const std::exception& x) {  // assimp reports through null; memory exhaustion still throws
+            e = located(path, 0, std::string("assimp failed: ") + x.what());
             return false;
         }
-        return join_scene(*s, path, meshes, out, err);
-    } catch (const std::exception& e) {  // assimp reports through null; memory exhaustion still throws
-        err = located(path, 0, std::string("assimp failed: ") + e.what());
-        return false;
-    }
+    };
+    return run_isolated(work, path, parse_time_limit(bytes), out, err);
 }
 
 bool parse_with_assimp(std::string_view data, const std::string& name, mesh_selection meshes, raw_mesh& out,
-                       std::vector<std::string>&, std::string& err) {
+                       std::vector<std::string>&, std::string& err, double seconds) {
     if (data.empty()) {
         err = located(name, 0, "the file is empty");
         return false;
@@ -200,19 +204,22 @@ bool parse_with_assimp(std::string_view data, const std::string& name, mesh_sele
     const std::size_t dot = name.find_last_of('.');
     const bool extension = dot != std::string::npos && name.find('/', dot) == std::string::npos;
     const std::string hint = extension ? name.substr(dot + 1) : "";
-    try {
-        Assimp::Importer imp;
-        configure(imp);
-        const aiScene* s = imp.ReadFileFromMemory(data.data(), data.size(), import_flags, hint.c_str());
-        if (!s) {
-            err = located(name, 0, refusal(imp));
+    const auto work = [&](raw_mesh& m, std::string& e) {
+        try {
+            Assimp::Importer imp;
+            configure(imp);
+            const aiScene* s = imp.ReadFileFromMemory(data.data(), data.size(), import_flags, hint.c_str());
+            if (!s) {
+                e = located(name, 0, refusal(imp));
+                return false;
+            }
+            return join_scene(*s, name, meshes, m, e);
+        } catch (const std::exception& x) {
+            e = located(name, 0, std::string("assimp failed: ") + x.what());
             return false;
         }
-        return join_scene(*s, name, meshes, out, err);
-    } catch (const std::exception& e) {
-        err = located(name, 0, std::string("assimp failed: ") + e.what());
-        return false;
-    }
+    };
+    return run_isolated(work, name, seconds > 0 ? seconds : parse_time_limit(data.size()), out, err);
 }
 
 } // namespace q3d::sim

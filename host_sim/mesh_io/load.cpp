@@ -54,7 +54,8 @@ bool has_extension(const std::string& path) {
     return dot != std::string::npos && dot > start;
 }
 
-bool file_too_large(const std::string& path, std::string& err) {
+// The file's size, or true + err when it cannot be opened, is not a file or is over the cap.
+bool file_too_large(const std::string& path, std::size_t& bytes, std::string& err) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) {
         err = path + ": cannot open (" + std::strerror(errno) + ")";
@@ -67,7 +68,8 @@ bool file_too_large(const std::string& path, std::string& err) {
         err = path + ": read error (is it a directory?)";
         return true;
     }
-    if (std::size_t(size) > max_mesh_file_bytes) {
+    bytes = std::size_t(size);
+    if (bytes > max_mesh_file_bytes) {
         err = path + ": larger than the " + std::to_string(max_mesh_file_bytes >> 20) + " MiB q3d-sim reads";
         return true;
     }
@@ -129,8 +131,9 @@ bool load_mesh(const std::string& path, const mesh_load_options& options, host_m
                          (ends_with_ci(path, ".obj") || ends_with_ci(path, ".stl") || !has_extension(path));
     if (!builtin) {  // assimp opens the file itself, so a .gltf finds the buffers beside it
         raw_mesh raw;
-        if (file_too_large(path, err)) return false;
-        return read_with_assimp(path, options.meshes, raw, warnings, err) &&
+        std::size_t bytes = 0;
+        if (file_too_large(path, bytes, err)) return false;
+        return read_with_assimp(path, options.meshes, raw, warnings, err, bytes) &&
                fit_mesh(raw, path, out, warnings, err, options.crease_degrees);
     }
     std::string data;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh_io/assimp_read.hpp"
 #include "mesh_io/closed.hpp"
 #include "mesh_io/load.hpp"
 #include "render/blank.hpp"
@@ -357,4 +358,24 @@ TEST(SimFormats, TheBuiltInParsersRefuseWhatAssimpAccepts) {
     }
     std::printf("assimp accepts %d of %zu broken OBJ/STL files the built-in parsers refuse\n", assimp_accepts,
                 broken_obj_and_stl().size() + std::size(broken_stl));
+}
+
+TEST(SimFormats, AFileAssimpCrashesOrLoopsOnIsAnErrorNotACrash) {
+    // Assimp 5.2 dereferences a missing float_array count and loops on a broken PLY header; it runs in a
+    // child process (mesh_io/isolated.hpp), so these are messages.
+    std::string no_count = triangle_dae;
+    no_count.replace(no_count.find(" count=\"9\""), 10, "");
+    raw_mesh raw;
+    std::vector<std::string> w;
+    std::string err;
+    EXPECT_FALSE(parse_with_assimp(no_count, "nocount.dae", mesh_selection::all, raw, w, err));
+    EXPECT_EQ(err.rfind("nocount.dae: the parser crashed on it (signal ", 0), 0u) << err;
+    const std::string looping = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                "property float z\nelementty lis\n uchar ex_indices\nend_header1 0 0\n0 1\n3 0 2 1\n";
+    EXPECT_FALSE(parse_with_assimp(looping, "loop.ply", mesh_selection::all, raw, w, err, 1.0));
+    EXPECT_EQ(err, "loop.ply: the parser did not finish within 1 s (a malformed file it loops on)");
+    // A good file comes back whole through the pipe.
+    ASSERT_TRUE(parse_with_assimp(triangle_dae, "tri.dae", mesh_selection::all, raw, w, err)) << err;
+    EXPECT_EQ(raw.triangles.size(), 6u);
+    EXPECT_EQ(raw.positions.size(), 6u);
 }
