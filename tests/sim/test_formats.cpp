@@ -161,12 +161,14 @@ std::size_t pixels_of(const host_mesh& m) {
 }
 
 TEST(SimFormats, EveryFormatRendersNonBlank) {
+    write_file("cube.bin", cube_buffer());
     const std::vector<std::string> files = {
         write_file("quad.ply", quad_ply),
         write_file("cube.off", cube_off),
         write_file("tri.dae", triangle_dae),
         write_file("cube.gltf", cube_gltf("data:application/octet-stream;base64," + base64(cube_buffer()), false)),
         write_file("cube.glb", glb_file()),
+        write_file("cube-external.gltf", cube_gltf("cube.bin", false)),  // its buffer in cube.bin beside it
         exported_cube("fbxa", "cube-ascii.fbx"),
         exported_cube("3ds", "cube.3ds"),
         exported_cube("plyb", "cube-binary.ply"),
