@@ -27,7 +27,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 # Packages by purpose (the README lists why each is needed); the groups below combine them.
 pkgs_build=(cmake ninja-build g++ pkg-config)
-pkgs_sim=(libstb-dev)
+pkgs_sim=(libstb-dev libassimp-dev libmeshoptimizer-dev)
 pkgs_test=(libgtest-dev libgmock-dev libbenchmark-dev libgpiod-dev valgrind)
 pkgs_firmware=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi)
 pkgs_qemu_system=(qemu-system-arm)
@@ -37,7 +37,7 @@ pkgs_pi=(libgpiod-dev)
 # The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch), as
 # PACKAGE:ARCH for each of cross_archs.
 cross_archs=(arm64 armhf)
-pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev)
+pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev libassimp-dev libmeshoptimizer-dev)
 
 groups=(demo test sanitize firmware examples cross pi fuzz bench)
 

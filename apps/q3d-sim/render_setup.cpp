@@ -13,7 +13,10 @@ namespace q3d::sim {
 
 void add_render_options(arg_parser& p, render_request& r, bool with_view) {
     p.choice_option("--scene", scene_names(), "built-in scene to render", &r.scene);
-    p.string_option("--mesh", "FILE", "render an OBJ or STL file instead of a scene", &r.mesh_file);
+    p.string_option("--mesh", "FILE",
+                    "render a mesh file instead of a scene (glTF, FBX, COLLADA, PLY, 3DS, OFF, OBJ, STL, ...)",
+                    &r.mesh_file);
+    add_mesh_file_options(p, r.file);
     p.choice_option("--shading", {std::begin(shading_mode_names), std::end(shading_mode_names)},
                     "shading method (rows_combined: combined along screen rows; directional lights only)",
                     &r.shading);
@@ -64,7 +67,12 @@ int check_render_request(const arg_parser& p, render_request& r) {
                              "--no-point-light and drop --local-viewer");
     if (p.given("--budget") && r.shading != "adaptive")
         return p.usage_error("--budget sets adaptive shading's error budget; use --shading adaptive");
+    for (const char* o : {"--meshes", "--loader", "--crease", "--max-triangles", "--max-error"})
+        if (p.given(o) && r.mesh_file.empty())
+            return p.usage_error(std::string(o) + " reads a mesh file; add --mesh FILE");
     for (const char* o : {"--yaw", "--pitch", "--roll", "--distance", "--fov"}) r.camera_given |= p.given(o);
+    for (const char* o : {"--yaw", "--pitch", "--roll"}) r.direction_given |= p.given(o);
+    r.quiet = p.quiet();
     r.camera_given |= r.axis != "y";
     return -1;
 }
@@ -96,6 +104,7 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
     o.camera.roll = r.roll;
     o.camera.distance = r.distance;
     o.camera.fov = r.fov;
+    o.camera.face_thin = !r.mesh_file.empty() && !r.direction_given;
     o.seed = r.seed;
     o.reference = r.reference;
     o.local_viewer = r.local_viewer;
@@ -106,9 +115,7 @@ render_options to_render_options(const render_request& r, const host_mesh& mesh)
 
 bool load_request_mesh(const render_request& r, host_mesh& mesh, std::string& err) {
     if (r.mesh_file.empty()) return make_scene_mesh(r.scene, r.seed, mesh, err);
-    std::vector<std::string> warnings;
-    const bool ok = load_mesh(r.mesh_file, mesh, warnings, err);
-    for (const std::string& w : warnings) warn(w);
+    const bool ok = load_mesh_file(r.mesh_file, r.file, r.quiet, mesh, err);
     if (ok && !mesh.colors.empty())
         warn(r.mesh_file + ": the vertex colours are ignored: the shading uses the material's colour");
     return ok;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "args.hpp"
+#include "mesh_options.hpp"
 #include "render/render.hpp"
 #include "scenes/host_mesh.hpp"
 
@@ -19,6 +20,7 @@ struct render_request {
     std::string axis = "y";
     double yaw = default_mesh_yaw, pitch = default_mesh_pitch, roll = 0, distance = 0, fov = 40;
     bool camera_given = false;  // a camera option or --axis x|z: the orbit camera also for a --scene
+    bool direction_given = false;  // --yaw, --pitch or --roll: the view is the user's, no face-on turn
     std::string view = "shaded";
     int k = 3;
     double budget = 1.0;
@@ -29,6 +31,8 @@ struct render_request {
     bool local_viewer = false;
     int fill_lights = 0;
     bool no_point_light = false;
+    mesh_file_request file;  // how --mesh is read and reduced
+    bool quiet = false;
 };
 
 // The largest image side accepted (the rasterizer's viewport limit is the library's business; this only
@@ -36,7 +40,7 @@ struct render_request {
 inline constexpr int max_image_side = 4096;
 
 // Register --scene --mesh --shading --k --budget --size --format --band --cull --seed --reference, the
-// camera (add_camera_options), and --view when `with_view`.
+// mesh file's options (mesh_options.hpp), the camera (add_camera_options), and --view when `with_view`.
 void add_render_options(arg_parser& p, render_request& r, bool with_view);
 // --yaw --pitch --roll --distance --fov (render, animate and panel).
 void add_camera_options(arg_parser& p, render_request& r);

@@ -2,6 +2,8 @@
 #include "render/blank.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "q3d/geometry/transform.hpp"
@@ -58,7 +60,13 @@ void classify(const host_mesh& m, const scene_setup& s, const std::uint16_t* t, 
         sy[i] = p[i].y / p[i].w * hh;
     }
     const double area = ((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0])) / 2;
-    if (std::fabs(area) < 1.0 / 256) ++c.edge_on;  // below the 1/16-pixel subpixel grid's cell
+    double longest = 0;  // the longest edge, pixels
+    for (int i = 0; i < 3; ++i)
+        longest = std::fmax(longest, std::hypot(sx[(i + 1) % 3] - sx[i], sy[(i + 1) % 3] - sy[i]));
+    // Smaller than a pixel first: a far model's triangles have almost no area whatever their angle.
+    if (longest < 1) ++c.tiny;
+    else if (const double across = 2 * std::fabs(area) / longest; across < 2 && across * 8 < longest)
+        ++c.edge_on;  // a sliver: under 2 pixels across and 8 times longer than wide, so (nearly) edge-on
     else if (area < 0 && s.cfg.raster.cull == cull_mode::back) ++c.culled;
     else if (std::fabs(area) < 0.5) ++c.tiny;
     else ++c.visible;
@@ -90,34 +98,73 @@ std::size_t drawn_pixels(const image_rgb& img) {
 
 bool looks_blank(std::size_t drawn, std::size_t total) { return drawn <= 4 && drawn * 10000 <= total; }
 
-std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c) {
+namespace {
+
+const char* const try_culled = "--cull none or --cull auto (faces wound clockwise?)";
+const char* const try_tiny = "a larger --size or a smaller --distance";
+const char* const try_edge_on = "another view, e.g. --yaw 35 --pitch 30 (a planar mesh seen edge-on)";
+const char* const try_outside = "--distance 0 (frame the bounding sphere) or other --yaw/--pitch";
+
+// The triangles' classes, "of N triangles, 3 culled, ...".
+std::string census_parts(const frame_census& c) {
     std::string parts;
     add_part(parts, c.culled, "back faces culled");
     add_part(parts, c.outside, "outside the view");
+    add_part(parts, c.tiny, "smaller than a pixel");
     add_part(parts, c.edge_on, "seen edge-on");
     add_part(parts, c.degenerate, "degenerate (collinear corners)");
-    add_part(parts, c.tiny, "smaller than a pixel");
     add_part(parts, c.visible, "facing the camera");
+    return "of " + std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts);
+}
+
+// A blank frame: what to try for every class that took triangles.
+std::string blank_tries(const frame_census& c) {
     std::string tries;
-    if (c.culled) tries += "; --cull none or --cull auto (faces wound clockwise?)";
-    if (c.edge_on) tries += "; another view, e.g. --yaw 35 --pitch 30 (a planar mesh seen edge-on)";
-    if (c.outside) tries += "; --distance 0 (frame the bounding sphere) or other --yaw/--pitch";
-    if (c.tiny) tries += "; a larger --size or a smaller --distance";
+    if (c.culled) tries += std::string("; ") + try_culled;
+    if (c.tiny) tries += std::string("; ") + try_tiny;
+    if (c.edge_on) tries += std::string("; ") + try_edge_on;
+    if (c.outside) tries += std::string("; ") + try_outside;
     if (c.degenerate == c.triangles) tries += "; the file has no triangle with area: check it in a modeller";
-    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): of " +
-           std::to_string(c.triangles) + " triangles, " + (parts.empty() ? "none" : parts) +
-           (tries.empty() ? "" : "; try" + tries.substr(1));
+    return tries.empty() ? "" : "; try" + tries.substr(1);
+}
+
+// An almost empty frame draws something, so back faces are culled as usual: what to try for the
+// largest of the classes that shrink the picture.
+std::string sparse_tries(const frame_census& c) {
+    const std::pair<std::size_t, const char*> causes[] = {
+        {c.tiny, try_tiny}, {c.edge_on, try_edge_on}, {c.outside, try_outside}};
+    const auto* most = &causes[0];
+    for (const auto& k : causes)
+        if (k.first > most->first) most = &k;
+    return most->first == 0 ? "" : std::string("; try ") + most->second;
+}
+
+} // namespace
+
+std::string blank_message(const std::string& what, std::size_t drawn, const frame_census& c) {
+    return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn): " + census_parts(c) + blank_tries(c);
+}
+
+bool looks_sparse(std::size_t drawn, std::size_t total) { return drawn * 100 < total; }
+
+std::string sparse_message(const std::string& what, std::size_t drawn, std::size_t total, const frame_census& c) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.2g", 100.0 * double(drawn) / double(total ? total : 1));
+    return what + ": the model covers " + std::to_string(drawn) + " of " + std::to_string(total) + " pixels (" + share +
+           " %, under 1 %): " + census_parts(c) + sparse_tries(c);
 }
 
 std::string blank_warning(const std::string& what, const host_mesh& mesh, const render_options& opt,
                           const image_rgb& img) {
-    const std::size_t drawn = drawn_pixels(img);
-    if (!looks_blank(drawn, img.pixels.size())) return {};
+    const std::size_t drawn = drawn_pixels(img), total = img.pixels.size();
+    const bool blank = looks_blank(drawn, total);
+    if (!blank && !looks_sparse(drawn, total)) return {};
     frame_census c;
     std::string err;
     if (!census_of(mesh, opt, c, err))
-        return what + ": the frame is blank (" + std::to_string(drawn) + " pixels drawn); " + err;
-    return blank_message(what, drawn, c);
+        return what + ": the frame is " + (blank ? "blank" : "almost empty") + " (" + std::to_string(drawn) +
+               " pixels drawn); " + err;
+    return blank ? blank_message(what, drawn, c) : sparse_message(what, drawn, total, c);
 }
 
 } // namespace q3d::sim
