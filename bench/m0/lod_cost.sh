@@ -14,7 +14,7 @@ out="$root/build/m0-lod"
 mkdir -p "$out"
 cmake --preset dev -S "$root" >/dev/null
 cmake --build "$root/build/dev" --target q3d-sim
-sim="$root/build/dev/host_sim/q3d-sim"
+sim="$root/build/dev/apps/q3d-sim/q3d-sim"
 bunny="$root/host_sim/assets/bunny.obj"
 
 # 1. Meshes. shrink IN OUT NAME DIV: the header with NAME for lodA and positions divided by DIV.
