@@ -27,9 +27,8 @@ bool frame_source::open(const options& o, int width, int height, std::string& er
     }
     // The options q3d-sim's render() derives from the same words (render/render.hpp).
     sim::render_options ro;
-    const char* shadings[] = {"flat", "gouraud", "phong", "combined", "adaptive"};
-    for (int i = 0; i < 5; ++i)
-        if (o.shading == shadings[i]) ro.shading = static_cast<sim::shading_mode>(i);
+    for (int i = 0; i < sim::shading_mode_count; ++i)
+        if (o.shading == sim::shading_mode_names[i]) ro.shading = static_cast<sim::shading_mode>(i);
     ro.k = o.k;
     ro.budget_lsb = o.budget;
     ro.width = width;
