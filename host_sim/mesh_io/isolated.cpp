@@ -21,7 +21,7 @@ template <class T>
 void put_vector(std::string& s, const std::vector<T>& v) {
     const std::uint64_t n = v.size();
     s.append(reinterpret_cast<const char*>(&n), sizeof n);
-    s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 
 template <class T>
@@ -32,7 +32,7 @@ bool get_vector(const std::string& s, std::size_t& at, std::vector<T>& v) {
     at += sizeof n;
     if (n > (s.size() - at) / sizeof(T)) return false;
     v.resize(static_cast<std::size_t>(n));
-    std::memcpy(v.data(), s.data() + at, static_cast<std::size_t>(n) * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), s.data() + at, static_cast<std::size_t>(n) * sizeof(T));
     at += static_cast<std::size_t>(n) * sizeof(T);
     return true;
 }
@@ -134,8 +134,9 @@ bool run_isolated(const std::function<bool(raw_mesh&, std::string&)>& work, cons
         err = located(name, 0, "the parser crashed on it (signal " + std::to_string(WTERMSIG(status)) + ", " +
                                    ::strsignal(WTERMSIG(status)) + ")");
     } else if (!decode(reply, ok, err, out)) {
-        err = located(name, 0,
-                      "the parser ended without a result (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+        // A sanitizer build's handler turns the signal into an exit status.
+        err = located(name, 0, "the parser crashed on it (exit status " + std::to_string(WEXITSTATUS(status)) +
+                                   " without a result)");
         ok = false;
     }
     return ok;

@@ -19,7 +19,8 @@ namespace q3d::sim {
 double parse_time_limit(std::size_t bytes);
 
 // `work` in a child process within `seconds`: its result, or false + err = "NAME: REASON" when it did
-// not finish ("did not finish within N s", "crashed (signal N)").
+// not finish ("the parser did not finish within N s ...", "the parser crashed on it (signal N, ...)" or,
+// where a sanitizer's handler caught the signal, "(exit status N without a result)").
 bool run_isolated(const std::function<bool(raw_mesh&, std::string&)>& work, const std::string& name, double seconds,
                   raw_mesh& out, std::string& err);
 

@@ -371,7 +371,7 @@ TEST(SimFormats, AFileAssimpCrashesOrLoopsOnIsAnErrorNotACrash) {
     std::vector<std::string> w;
     std::string err;
     EXPECT_FALSE(parse_with_assimp(no_count, "nocount.dae", mesh_selection::all, raw, w, err));
-    EXPECT_EQ(err.rfind("nocount.dae: the parser crashed on it (signal ", 0), 0u) << err;
+    EXPECT_EQ(err.rfind("nocount.dae: the parser crashed on it (", 0), 0u) << err;  // a signal, or ASan's exit
     const std::string looping = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
                                 "property float z\nelementty lis\n uchar ex_indices\nend_header1 0 0\n0 1\n3 0 2 1\n";
     EXPECT_FALSE(parse_with_assimp(looping, "loop.ply", mesh_selection::all, raw, w, err, 1.0));
