@@ -7,12 +7,18 @@
 // nanoseconds, not virtual ones: it changes from run to run, so it is not used.) calibrate() checks the
 // factor on a loop of a known instruction count; the counter resolves 40 instructions per reading.
 //
-// Stack: fill_stack() writes a pattern over the 64 KiB below the caller's frame; stack_high_water()
-// returns the bytes from the top of RAM (the initial stack pointer) down to the deepest word changed.
+// Stack: fill_stack() paints the stack reserve below the caller's frame (ports/mcu/baremetal's
+// q3d_fw_stack_paint; the start-up painted all the free RAM before main); stack_high_water() returns
+// the bytes from the top of RAM (the initial stack pointer) down to the deepest word changed
+// (q3d_fw_stack_used).
 //
 // On the host (the native build that checks the CRCs) every count is 0.
 #pragma once
 #include <cstdint>
+
+#if defined(Q3D_FW_BAREMETAL)
+#include "baremetal.hpp"
+#endif
 
 namespace m0bench {
 
@@ -38,32 +44,15 @@ __attribute__((noinline)) inline void known_loop(std::uint32_t turns) {
     __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+l"(turns) : : "cc");
 }
 
-extern "C" std::uint32_t __stack_top;
-inline constexpr std::uint32_t stack_window_words = 16384;  // 64 KiB
-inline constexpr std::uint32_t stack_pattern = 0x5AC3E11Du;
-
-inline std::uint32_t* stack_pointer() {
-    std::uint32_t* sp;
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-    return sp;
+// The stack reserve painted again below the caller's frame (baremetal.hpp); the pointer is unused
+// (kept for the callers' form).
+inline std::uint32_t* fill_stack() {
+    q3d_fw_stack_paint();
+    return nullptr;
 }
 
-// Fills the window below the caller's stack pointer; returns the window's lowest word.
-__attribute__((noinline)) inline std::uint32_t* fill_stack() {
-    std::uint32_t* const sp = stack_pointer();
-    std::uint32_t* const low = sp - stack_window_words;
-    for (volatile std::uint32_t* p = low; p < sp - 16; ++p) *p = stack_pattern;
-    return low;
-}
-
-// Bytes of stack used since reset, down to the deepest changed word; 0 if the window was overrun.
-inline std::uint32_t stack_high_water(const std::uint32_t* low) {
-    const volatile std::uint32_t* p = low;
-    if (*p != stack_pattern) return 0;
-    while (*p == stack_pattern) ++p;
-    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
-                                      reinterpret_cast<std::uintptr_t>(p));
-}
+// Bytes of stack used since the last fill_stack(), from the top of RAM down to the deepest changed word.
+inline std::uint32_t stack_high_water(const std::uint32_t*) { return q3d_fw_stack_used(); }
 #else
 inline std::uint32_t* fill_stack() { return nullptr; }
 inline std::uint32_t stack_high_water(const std::uint32_t*) { return 0; }

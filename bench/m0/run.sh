@@ -7,7 +7,8 @@
 #  3. runs each program under qemu-system-arm -icount shift=0 (mps2-an385 for the ARMv6-M code,
 #     mps2-an386 for the M4F) and natively on the host;
 #  4. fails unless every calibration is within 1 % and every frame CRC equals the host's (and every
-#     banded frame's CRC its full frame's);
+#     banded frame's CRC its full frame's), and unless every row's stack high-water mark is measured
+#     and inside the 64 KiB stack reserve of ports/mcu/baremetal/mps2-an386.ld;
 #  5. writes build/m0-bench/m0-bench.csv, m0-bench.md (tables.awk) and m0-sizes.md (sizes.sh), and
 #     prints the table;
 #  6. with --docs, after a run that passed: splices those tables into docs/performance.md between its
@@ -117,6 +118,10 @@ for cpu in "${cpus[@]}"; do
         if grep -qE '^(error|exit),' "$txt"; then
             echo "m0-bench: $cpu $m failed:"; grep -E '^(error|exit),' "$txt" | sed 's/^/    /'; status=1
         fi
+        # The stack high-water mark: measured (not 0) and inside the MPS2 linker script's 64 KiB reserve.
+        if ! awk -F, '$1 == "row" && ($11 <= 0 || $11 > 65536) { print "    " $0; bad = 1 } END { exit bad }' "$txt"; then
+            echo "m0-bench: $cpu $m: a row's stack high-water mark is 0 or beyond the 64 KiB reserve"; status=1
+        fi
         if ! diff <(awk -F, '$1 == "row" { print $2, $3, $4, $5, $6, $10 }' "$out/native/$m.txt") \
                   <(awk -F, '$1 == "row" { print $2, $3, $4, $5, $6, $10 }' "$txt") >"$out/$cpu/$m.crcdiff"; then
             echo "m0-bench: $cpu $m: frame CRCs DIFFER from the host's (scene mode k budget band crc; < host, > $cpu):"
@@ -135,12 +140,12 @@ done
 
 # 5. The CSV, the markdown tables and the size table.
 csv="$out/m0-bench.csv"
-echo "cpu,scene,mode,k,budget_lsb,band_lines,instructions,pixels,code_bytes,ram_bytes" >"$csv"
+echo "cpu,scene,mode,k,budget_lsb,band_lines,instructions,pixels,code_bytes,ram_bytes,stack_bytes" >"$csv"
 for cpu in "${cpus[@]}"; do
     for m in "${run_modes[@]}"; do
         code=$(bash "$here/code_bytes.sh" "$out/$cpu/bench/m0/m0bench_$m")
         awk -F, -v cpu="$cpu" -v code="$code" '$1 == "row" {
-            print cpu "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 "," $8 "," code "," $9 }' "$out/$cpu/$m.txt" >>"$csv"
+            print cpu "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 "," $8 "," code "," $9 "," $11 }' "$out/$cpu/$m.txt" >>"$csv"
     done
 done
 calib=$(grep -h '^calibration,' "$out/cortex-m0/gouraud.txt" | head -1)

@@ -32,4 +32,11 @@ if(Q3D_ARM_GXX)
             -DMODE=cross -DTOOLCHAIN=${PROJECT_SOURCE_DIR}/cmake/toolchains/arm-none-eabi-cortex-m0.cmake
             -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
   set_tests_properties(q3d_build_consumer_cortex_m0 PROPERTIES TIMEOUT 300)
+  # The micro:bit linker script's stack reserve: a link that does not fit the RAM fails (its ASSERT),
+  # one that fits runs and measures its stack within the reserve (tests/firmware/check_stack_reserve.sh).
+  add_test(NAME q3d_build_stack_reserve
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/firmware/check_stack_reserve.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/stack-reserve)
+  set_tests_properties(q3d_build_stack_reserve PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "enforced at link time, measured at run time")
 endif()
