@@ -9,13 +9,15 @@
 #
 # Q3D_STACK_BYTES_<MODE>: a stack reserve per shading mode for a firmware like examples/firmware (one
 # mode, the scene drawn in bands): m0-bench's largest stack high-water mark of the mode on cortex-m0
-# (the stack_bytes column of build/m0-bench/m0-bench.csv, ./build.sh m0-bench), rounded up to 256
-# bytes. m0-bench's harness takes its share of that figure, which is left as the margin.
-set(Q3D_STACK_BYTES_FLAT 2048)
-set(Q3D_STACK_BYTES_GOURAUD 2048)
-set(Q3D_STACK_BYTES_PHONG 2048)
-set(Q3D_STACK_BYTES_COMBINED 2304)
-set(Q3D_STACK_BYTES_ADAPTIVE 4352)
+# (the stack_bytes column of build/m0-bench/m0-bench.csv, ./build.sh m0-bench: flat 1,964, gouraud
+# 1,700, phong 1,812, combined 2,048, adaptive 4,144 bytes) plus 512 bytes for the firmware's own
+# frames (the panel driver and the double-buffered band loop: examples/firmware measures 2,268 bytes
+# in phong), rounded up to 256 bytes.
+set(Q3D_STACK_BYTES_FLAT 2560)
+set(Q3D_STACK_BYTES_GOURAUD 2304)
+set(Q3D_STACK_BYTES_PHONG 2560)
+set(Q3D_STACK_BYTES_COMBINED 2560)
+set(Q3D_STACK_BYTES_ADAPTIVE 4864)
 
 function(q3d_baremetal target board)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "STACK_BYTES" "")

@@ -4,8 +4,9 @@
 // It prints the CRC-32 of the frame's pixel bytes; the host build prints the same CRC (CI compares).
 //
 // RAM (EXAMPLE_BAND_LINES rows per band, 240 pixels wide, RGB565): two colour bands and one depth
-// band, 3 * 480 * lines bytes (8 lines: 11,520 bytes; the micro:bit build uses 6: 8,640), the scene
-// with its 1 KiB t^n table, and the stack. Everything else is flash.
+// band, 3 * 480 * lines bytes (8 lines, the micro:bit build: 11,520 bytes), the scene with its 1 KiB
+// t^n table, and the stack that the linker script reserves (Q3D_STACK_BYTES_PHONG). Everything else
+// is flash.
 #include <cstdint>
 
 #include "board.hpp"
@@ -15,6 +16,9 @@
 #include "q3d/scene.hpp"
 #include "spi_dma_bus.hpp"
 #include "teapot.hpp"
+#if defined(Q3D_FW_BAREMETAL)
+#include "baremetal.hpp"  // ports/mcu/baremetal: the stack high-water mark
+#endif
 
 #ifndef EXAMPLE_BAND_LINES
 #define EXAMPLE_BAND_LINES 8
@@ -38,6 +42,21 @@ void print_hex(const char* label, std::uint32_t v) {
     board::console(text);
     board::console("\n");
 }
+
+#if defined(Q3D_FW_BAREMETAL)
+void print_decimal(const char* label, std::uint32_t v) {
+    char text[11];
+    int n = 10;
+    text[n] = 0;
+    do {
+        text[--n] = static_cast<char>('0' + v % 10);
+        v /= 10;
+    } while (v != 0);
+    board::console(label);
+    board::console(text + n);
+    board::console("\n");
+}
+#endif
 
 q3d::status set_up(scene_type& sc) {
     sc.model = teapot;
@@ -86,6 +105,13 @@ int main() {
     const std::uint32_t whole = host_frame_crc(sc);
     print_hex("host full-frame render crc32 ", whole);
     if (whole != board::glass_crc()) return 3;
+#endif
+#if defined(Q3D_FW_BAREMETAL)
+    // The linker script reserves the stack (CMakeLists: the mode's Q3D_STACK_BYTES_<MODE>); say what
+    // the frame used of it, and fail if it went beyond.
+    print_decimal("stack bytes used ", q3d_fw_stack_used());
+    print_decimal("stack bytes reserved ", q3d_fw_stack_reserved());
+    if (q3d_fw_stack_used() > q3d_fw_stack_reserved()) return 4;
 #endif
     return 0;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # examples/firmware/run_qemu.sh ROOT: the example firmware on the host (build/dev) and on the two qemu
-# boards (cortex-m0: micro:bit, 6-line bands; cortex-m4f: MPS2-AN386, 16-line bands). Each prints the
+# boards (cortex-m0: micro:bit, 8-line bands; cortex-m4f: MPS2-AN386, 16-line bands). Each prints the
 # CRC-32 of the frame its glass received; the boards' must equal the host's, and the host's must equal
 # a whole-frame render's (the host program checks that itself).
 set -euo pipefail

@@ -33,7 +33,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   else()
     set(q3d_fw_board mps2-an386)
   endif()
-  q3d_baremetal(q3d_firmware_scene ${q3d_fw_board})
+  q3d_baremetal(q3d_firmware_scene ${q3d_fw_board} STACK_BYTES ${Q3D_STACK_BYTES_ADAPTIVE})  # every mode, adaptive the deepest
 elseif(CMAKE_CROSSCOMPILING)
   target_link_options(q3d_firmware_scene PRIVATE -static)
 endif()
