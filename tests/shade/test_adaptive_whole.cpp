@@ -40,15 +40,12 @@ void random_normals(Rng& rng, std::int32_t n[3][3]) {
 
 TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
     std::mt19937 rng(shade_test::seed("QuickTestsAgreeWithTheFullBound"));
-    std::uint32_t spec_lo[65];
     long triangles = 0, full_fits = 0, upper_fits = 0, split_fits = 0, lower_cannot = 0;
     for (int n : {1, 2, 3, 5, 8, 16, 32, 64, 128, 256, 512, 1024}) {
         for (int scene_i = 0; scene_i < 40; ++scene_i) {
             shade_test::random_scene sc;
             shade_test::make_random_scene(rng, n, false, sc, false);
             const eval_noise e{3, 3, table_error15(n, sc.spec.bits())};
-            for (std::uint32_t i = 0; i <= 64; ++i)
-                spec_lo[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, n, true, false));
             for (std::uint32_t budget : {1u, 8u, 15u, 128u, 256u, 1024u, 4096u, 16384u}) {  // below 16: the fixed term alone is over
                 whole_tests<4> wt;
                 wt.prepare(sc.lt, true, e, budget);
@@ -60,7 +57,7 @@ TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
                     ASSERT_TRUE(measure_whole(sc.lt, np, g));
                     const std::uint64_t full = whole_triangle_error(sc.lt, true, e, np);
                     const std::uint64_t upper = wt.upper_error(sc.lt, g), level = wt.level_error(sc.lt, g);
-                    const bool fits = full <= budget, lo = wt.cannot_fit(sc.lt, g, spec_lo);
+                    const bool fits = full <= budget, lo = wt.cannot_fit(sc.lt, g);
                     ++triangles;
                     full_fits += fits;
                     upper_fits += upper <= budget;
@@ -85,6 +82,28 @@ TEST(ShadeAdaptiveWhole, QuickTestsAgreeWithTheFullBound) {
                 triangles, full_fits, upper_fits, 100.0 * double(upper_fits) / double(full_fits ? full_fits : 1),
                 split_fits, lower_cannot);
     EXPECT_GT(upper_fits, full_fits / 2);  // the upper test is not so loose that it never decides
+}
+
+// spec_powers (16-bit powers of t at t = b / 64) gives exactly the terms the quick tests and the
+// shader's lower bound used to keep in 32-bit tables, for every shininess 1..1024 and entry b.
+TEST(ShadeAdaptiveWhole, PowersGiveTheTermsExactly) {
+    spec_powers pw;
+    for (int n = 1; n <= 1024; ++n) {
+        pw.prepare(n);
+        const auto un = static_cast<std::uint32_t>(n);
+        for (std::uint32_t b = 0; b <= 64; ++b) {
+            const std::uint64_t t15 = std::uint64_t(b) * 512u;
+            ASSERT_EQ(pw.curvature_lo(b), spec_curvature15(t15, n, true, false)) << "n " << n << " b " << b;
+            ASSERT_EQ(pw.up(1, b), shade::detail::pow_up15(t15, un - 1)) << "n " << n << " b " << b;
+            ASSERT_EQ(pw.up(2, b), shade::detail::pow_up15(t15, un)) << "n " << n << " b " << b;
+            if (n >= 2) {
+                ASSERT_EQ(pw.up(0, b), shade::detail::pow_up15(t15, un - 2)) << "n " << n << " b " << b;
+            }
+            const std::uint64_t p2 = n >= 2 ? pw.up(0, b) : 0;
+            ASSERT_EQ(shade::detail::spec_curvature_over_bin_of(b, un, p2, pw.up(1, b)),
+                      shade::detail::spec_curvature_over_bin(b, un)) << "n " << n << " b " << b;
+        }
+    }
 }
 
 // The tables (whole_tests::prepare) hold, at entry b, a value at least the full bound's at every t15

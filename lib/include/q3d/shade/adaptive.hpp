@@ -370,26 +370,21 @@ namespace detail {
 // An upper bound of t^n (1.15): pow_unit_int plus 1/64 of itself plus 4 is at least the exact
 // value for every t in 0..32768 and n in 0..1024 (checked exhaustively against double; its error is
 // up to 44.6 of 1.15, docs/fixed-point.md, but proportional to the value).
-[[nodiscard]] constexpr std::uint64_t pow_up15(std::uint64_t t15, std::uint32_t n) {
-    std::uint64_t p = pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), n);
+[[nodiscard]] constexpr std::uint64_t pow_up15_of(std::uint64_t p) {
     p += p / 64 + 4;
     return p > 32768 ? 32768 : p;
 }
+[[nodiscard]] constexpr std::uint64_t pow_up15(std::uint64_t t15, std::uint32_t n) {
+    return pow_up15_of(pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), n));
+}
 } // namespace detail
 
-// The curvature weight of t^n over t <= t15 (1.15 in, 1.15 out, nondecreasing in t15; see
-// light_weights): with L and H constant over the triangle (directional lights, viewer at infinity)
-//   (t^n)'' <= w^2 (n(n-1) t^(n-2) (1 - t^2) + 1.155 n t^(n-1))
-// (t' = u'.H <= w sqrt(1 - t^2), |u''| <= 1.155 w^2), whose first term rises up to t^2 = (n-2)/n and
-// never exceeds 2(n-1) after; with L or H turning, n(n-1) t^(n-2) + 2n t^(n-1), capped at 4n. `up`:
-// t^m rounded up (pow_up15), else pow_unit_int as it is (a lower bound's table).
-[[nodiscard]] constexpr std::uint64_t spec_curvature15(std::uint64_t t15, int n, bool fixed_vectors, bool up) {
+// spec_curvature15 below from its powers p2 = t^(n-2) (0 when n < 2) and p1 = t^(n-1), 1.15, as that
+// function takes them (rounded up or not): spec_powers's entries give the same values without the
+// power's squarings.
+[[nodiscard]] constexpr std::uint64_t spec_curvature15_of(std::uint64_t t15, int n, bool fixed_vectors,
+                                                          std::uint64_t p2, std::uint64_t p1) {
     const std::uint64_t nn = std::uint64_t(n);
-    auto pw = [&](std::uint32_t m) {
-        return up ? detail::pow_up15(t15, m) : std::uint64_t(pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), m));
-    };
-    const std::uint64_t p2 = n >= 2 ? pw(std::uint32_t(n - 2)) : 0;
-    const std::uint64_t p1 = pw(std::uint32_t(n - 1));
     if (!fixed_vectors) {
         const std::uint64_t c = detail::mul_u64(detail::mul_u64(nn, nn - 1), p2) + detail::mul_u64(2 * nn, p1);
         return c < 4 * nn * 32768 ? c : 4 * nn * 32768;
@@ -402,6 +397,46 @@ namespace detail {
                                        : 2 * (nn - 1) * 32768;
     return first + (detail::mul_u64(37 * nn, p1) + 31) / 32;
 }
+
+// The curvature weight of t^n over t <= t15 (1.15 in, 1.15 out, nondecreasing in t15; see
+// light_weights): with L and H constant over the triangle (directional lights, viewer at infinity)
+//   (t^n)'' <= w^2 (n(n-1) t^(n-2) (1 - t^2) + 1.155 n t^(n-1))
+// (t' = u'.H <= w sqrt(1 - t^2), |u''| <= 1.155 w^2), whose first term rises up to t^2 = (n-2)/n and
+// never exceeds 2(n-1) after; with L or H turning, n(n-1) t^(n-2) + 2n t^(n-1), capped at 4n. `up`:
+// t^m rounded up (pow_up15), else pow_unit_int as it is (a lower bound's table).
+[[nodiscard]] constexpr std::uint64_t spec_curvature15(std::uint64_t t15, int n, bool fixed_vectors, bool up) {
+    auto pw = [&](std::uint32_t m) {
+        return up ? detail::pow_up15(t15, m) : std::uint64_t(pow_unit_int(std::uint32_t(t15 > 32768 ? 32768 : t15), m));
+    };
+    const std::uint64_t p2 = n >= 2 ? pw(std::uint32_t(n - 2)) : 0;
+    return spec_curvature15_of(t15, n, fixed_vectors, p2, pw(std::uint32_t(n - 1)));
+}
+
+// The powers t^(n-2), t^(n-1) and t^n at t = b / 64 (b = 0..64), pow_unit_int (1.15, at most 32768:
+// 16 bits each, exact), prepared once per draw: the adaptive kernel's specular terms at those points
+// (spec_curvature15 and the quick tests' terms, adaptive_whole.hpp) are a few products of them.
+// 390 bytes of the shader object where the terms themselves took four tables of 65 32-bit entries
+// (1,040 bytes of stack); the same values, so the same decisions and pixels.
+struct spec_powers {
+    std::uint16_t p[3][65]{};  // p[i][b] = t^(n - 2 + i) at t = b * 512 (p[0]: 0 when n < 2)
+    int n = 1;
+
+    constexpr void prepare(int shininess) {
+        n = shininess;
+        for (std::uint32_t b = 0; b <= 64; ++b) {
+            const std::uint32_t t15 = b * 512u;
+            p[0][b] = n >= 2 ? std::uint16_t(pow_unit_int(t15, std::uint32_t(n - 2))) : std::uint16_t(0);
+            p[1][b] = std::uint16_t(pow_unit_int(t15, std::uint32_t(n - 1)));
+            p[2][b] = std::uint16_t(pow_unit_int(t15, std::uint32_t(n)));
+        }
+    }
+    // detail::pow_up15(b * 512, n - 2 + i), the power rounded up (i = 0 only when n >= 2).
+    [[nodiscard]] constexpr std::uint64_t up(int i, std::uint32_t b) const { return detail::pow_up15_of(p[i][b]); }
+    // spec_curvature15(b * 512, n, true, false): the lower bound's weight, not rounded up.
+    [[nodiscard]] constexpr std::uint64_t curvature_lo(std::uint32_t b) const {
+        return spec_curvature15_of(std::uint64_t(b) * 512u, n, true, p[0][b], p[1][b]);
+    }
+};
 
 inline void add_light_weights(light_weights& w, dot_range nl, dot_range nh, const std::uint32_t kd[3],
                               const std::uint32_t ks[3], int n, bool specular, const eval_noise& e,

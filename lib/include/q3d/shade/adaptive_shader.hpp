@@ -169,13 +169,9 @@ public:
         : kernel_(t, d, lt, spec, 0), gouraud_(t, d), frozen_(t, d, lt, spec), linear_(t, d, lt, spec, budget_q8),
           lt_(&lt), spec_(&spec), budget_(budget_q8),
           k_max_(k_max < 0 ? 0 : (k_max > max_segment_k ? max_segment_k : k_max)) {
-        // The specular curvature weight of add_light_weights (directional lights, viewer at infinity)
-        // at t = i / 64, not rounded up (1.15; it grows with t, so entry floor(64 t) bounds it from
-        // below at t). Per draw: 65 evaluations of spec_curvature15.
-        for (std::uint32_t i = 0; i <= 64; ++i)
-            spec_curvature_lo_[i] = static_cast<std::uint32_t>(spec_curvature15(i * 512u, lt.shininess, true, false));
         if constexpr ((Features & feature_specular) != 0) noise_.table15 = table_error15(lt.shininess, spec.bits());
         if constexpr (has_whole) whole_tests_.prepare(lt, (Features & feature_specular) != 0, noise_, budget_q8);
+        else own_powers_.prepare(lt.shininess);
     }
 
     // The pipeline's triangle hook (geometry/pipeline.hpp), before clipping: the mesh's own vertices.
@@ -505,8 +501,10 @@ private:
                 for (int c = 0; c < 3; ++c) w1lo[c] += t.kd[c];
             if constexpr (spec_lo) {
                 const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
-                if (h > 0)
-                    for (int c = 0; c < 3; ++c) w2lo[c] += detail::mul_shr15(t.ks[c], spec_curvature_lo_[bin]);
+                if (h > 0) {
+                    const auto lo_weight = static_cast<std::uint32_t>(powers().curvature_lo(bin));
+                    for (int c = 0; c < 3; ++c) w2lo[c] += detail::mul_shr15(t.ks[c], lo_weight);
+                }
             }
         }
         if constexpr ((F & feature_point_lights) != 0) {
@@ -554,7 +552,7 @@ private:
         whole_geometry<MaxLights> g;
         if (measure_whole(*lt_, n, g)) {
             if (whole_tests_.fits(*lt_, g)) return true;  // first: the split bound may accept what cannot_fit rejects
-            if (whole_tests_.cannot_fit(*lt_, g, spec_curvature_lo_)) return false;
+            if (whole_tests_.cannot_fit(*lt_, g)) return false;
         }
         return whole_triangle_error(*lt_, spec, noise_, n) <= budget_;
     }
@@ -623,9 +621,17 @@ private:
     int k_ = 0;
     int sub_bits_ = 4;
     adaptive_tuning tuning_{};          // the size thresholds, pixels (too_small_for_segments, begin_triangle)
-    std::uint32_t spec_curvature_lo_[65]{};  // 1.15, <= 4 * 1024 * 2^15
     struct no_whole_tests {};
+    struct no_powers {};
     std::conditional_t<has_whole, whole_tests<MaxLights>, no_whole_tests> whole_tests_{};  // level (a)'s quick tests
+    // The powers of t at t = b / 64 for cannot_pay's specular weight (the lower bound of
+    // spec_curvature15, not rounded up: it grows with t, so entry floor(64 t) bounds it from below at
+    // t): level (a)'s quick tests' when they exist, else the shader's own.
+    std::conditional_t<has_whole, no_powers, spec_powers> own_powers_{};
+    [[nodiscard]] const spec_powers& powers() const {
+        if constexpr (has_whole) return whole_tests_.powers();
+        else return own_powers_;
+    }
 };
 
 } // namespace q3d::shade

@@ -87,32 +87,35 @@ namespace detail {
 // with t there. With P(t) = pow_up15 nondecreasing in t (tested), over the bin it is at most
 // n(n-1) P(t_hi) (1 - t_lo^2) where any t of the bin is on the rising side, 2(n-1) where any is past
 // it; the second term 37/32 n P(t) is at most its value at t_hi.
-[[nodiscard]] constexpr std::uint64_t spec_curvature_over_bin(std::uint32_t b, std::uint32_t n) {
+// p2 = pow_up15(512 b, n - 2) (0 when n < 2), p1 = pow_up15(512 b, n - 1): the powers the bound takes.
+[[nodiscard]] constexpr std::uint64_t spec_curvature_over_bin_of(std::uint32_t b, std::uint32_t n, std::uint64_t p2,
+                                                                 std::uint64_t p1) {
     const std::uint64_t nn = n, hi = std::uint64_t(b) * 512u, lo = b == 0 ? 0 : hi - 512u;
     const std::uint64_t limit = (nn - 2 + (n < 2 ? 2 : 0)) * (std::uint64_t(1) << 30);  // t^2 n <= (n-2) 2^30: rising
     std::uint64_t first = 0;
-    if (mul_u64(mul_u64(lo, lo), nn) <= limit) {
-        const std::uint64_t p2 = n >= 2 ? pow_up15(hi, n - 2) : 0;
+    if (mul_u64(mul_u64(lo, lo), nn) <= limit)
         first = (mul_u64(mul_u64(mul_u64(nn, nn - 1), p2), (std::uint64_t(1) << 30) - mul_u64(lo, lo)) +
                  ((std::uint64_t(1) << 30) - 1)) >> 30;
-    }
     if (mul_u64(mul_u64(hi, hi), nn) > limit) {
         const std::uint64_t past = 2 * (nn - 1) * 32768;
         first = past > first ? past : first;
     }
-    return first + (mul_u64(37 * nn, pow_up15(hi, n - 1)) + 31) / 32;
+    return first + (mul_u64(37 * nn, p1) + 31) / 32;
+}
+[[nodiscard]] constexpr std::uint64_t spec_curvature_over_bin(std::uint32_t b, std::uint32_t n) {
+    const std::uint64_t hi = std::uint64_t(b) * 512u;
+    return spec_curvature_over_bin_of(b, n, n >= 2 ? pow_up15(hi, n - 2) : 0, pow_up15(hi, n - 1));
 }
 } // namespace detail
 
-// The quick tests of level (a), prepared once per draw (tables of the t^n terms, the lights'
-// channel maxima), then asked once per mesh triangle.
+// The quick tests of level (a), prepared once per draw (the powers of t the t^n terms come from,
+// spec_powers; the lights' channel maxima), then asked once per mesh triangle.
 template <int MaxLights>
 class whole_tests {
 public:
-    // lt: directional lights and a viewer at infinity; e: the noise whole_triangle_error is given;
-    // spec_lo: the shader's lower table of the specular curvature (spec_curvature_lo_, 1.15 at
-    // t = i / 64, not rounded up). The upper test runs only with shininess >= 2 (n = 1 has a kink at
-    // N.H = 0) and where its tables fit 32 bits.
+    // lt: directional lights and a viewer at infinity; e: the noise whole_triangle_error is given.
+    // The upper test runs only with shininess >= 2 (n = 1 has a kink at N.H = 0) and where its terms
+    // at every t = b / 64 fit 32 bits.
     void prepare(const lighting<MaxLights>& lt, bool specular, const eval_noise& e, std::uint32_t budget_q8) {
         budget_ = budget_q8;
         e_ = e;
@@ -121,21 +124,9 @@ public:
         lower_limit_ = detail::sat_mul(std::uint64_t(6) * budget_q8, std::uint64_t(1) << 28);
         lower_limit_ += (lower_limit_ >> 12) + 1;  // w^2's 2^-12 (cannot_fit); cannot wrap: <= 2^63
         upper_ = upper_ && (!specular || lt.shininess >= 2);
-        const std::uint32_t n = std::uint32_t(lt.shininess);
-        for (std::uint32_t b = 0; b <= 64 && upper_; ++b) {
-            if (!specular) {
-                c15_[b] = nhn_[b] = p0_[b] = 0;
-                continue;
-            }
-            const std::uint64_t t15 = b * 512u;
-            const std::uint64_t nh = detail::mul_u64(detail::mul_u64(n, detail::pow_up15(t15, n - 1)), std::uint64_t(e.nh)) +
-                                     (e.table15 << 14);
-            const std::uint64_t c15 = detail::spec_curvature_over_bin(b, n);
-            upper_ = nh < (std::uint64_t(1) << 32) && c15 < (std::uint64_t(1) << 32);
-            nhn_[b] = std::uint32_t(nh);
-            c15_[b] = std::uint32_t(c15);
-            p0_[b] = std::uint32_t(detail::pow_up15(t15, n));
-        }
+        powers_.prepare(lt.shininess);
+        for (std::uint32_t b = 0; b <= 64 && upper_ && specular; ++b)
+            upper_ = nh_noise(b) < (std::uint64_t(1) << 32) && curvature_up(b) < (std::uint64_t(1) << 32);
         for (int k = 0; k < lt.dir_count; ++k) {
             const light_term& t = lt.dir[k];
             std::uint32_t kd = 0, ks = 0, nd = 0;
@@ -152,21 +143,26 @@ public:
         }
     }
 
+    // The powers of t at t = b / 64 the tests take their specular terms from (also the shader's
+    // lower bound, cannot_pay).
+    [[nodiscard]] const spec_powers& powers() const { return powers_; }
+
     // Level (a) certainly does not fit: W2 w^2 / 6 > budget with W2 and w from below. w^2 >=
     // |n_i - n_j|^2 (1 - 2^-12): |N| <= 1 + 2^-13 and whole_triangle_error's approx_sqrt64 may be
     // 2^-15.19 low, hence the threshold's factor 1 + 2^-12. W2 at least 37/32 kd of each light lit at
-    // some vertex plus the specular weight at the largest vertex N.H from spec_lo, per channel as
-    // whole_triangle_error takes them.
-    [[nodiscard]] bool cannot_fit(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g,
-                                  const std::uint32_t* spec_lo) const {
+    // some vertex plus the specular weight at the largest vertex N.H (spec_curvature15 at t =
+    // floor(64 t) / 64, not rounded up: it grows with t), per channel as whole_triangle_error takes them.
+    [[nodiscard]] bool cannot_fit(const lighting<MaxLights>& lt, const whole_geometry<MaxLights>& g) const {
         std::uint64_t w2[3] = {0, 0, 0};
         for (int k = 0; k < lt.dir_count; ++k) {
             if (g.lmax[k] <= 0) continue;
             const light_term& t = lt.dir[k];
             const std::int32_t h = g.hmax[k];
             const std::uint32_t bin = h <= 0 ? 0u : (h >= (64 << 22) ? 64u : static_cast<std::uint32_t>(h >> 22));
+            const bool with_spec = spec_ && h > 0;
+            const std::uint32_t spec_lo = with_spec ? std::uint32_t(powers_.curvature_lo(bin)) : 0u;
             for (int c = 0; c < 3; ++c)
-                w2[c] += detail::diffuse_curvature(t.kd[c]) + (spec_ && h > 0 ? detail::mul_shr15(t.ks[c], spec_lo[bin]) : 0);
+                w2[c] += detail::diffuse_curvature(t.kd[c]) + (with_spec ? detail::mul_shr15(t.ks[c], spec_lo) : 0);
         }
         const std::uint64_t most = w2[0] > w2[1] ? (w2[0] > w2[2] ? w2[0] : w2[2]) : (w2[1] > w2[2] ? w2[1] : w2[2]);
         return detail::sat_mul(most, std::uint64_t(std::uint32_t(g.d2))) > lower_limit_;
@@ -240,9 +236,13 @@ private:
                 b = t15 >= 32768 ? 64u : std::uint32_t((t15 + 511) >> 9);
             }
             const std::uint32_t nl = std::uint32_t(detail::whole_range_hi(g.lmax[k], nmin, enl) + enl);
-            W2 += w2d_[k] + ((detail::mul_u64(ks_[k], c15_[b]) + 32767) >> 15);
-            fixed += 2 * (nd_[k] + ((detail::mul_u64(ks_[k], nhn_[b]) + (1u << 29) - 1) >> 29));
-            for (int c = 0; c < 3; ++c) top[c] += ((t.kd[c] * nl) >> 14) + 1 + ((t.ks[c] * p0_[b] + 32767) >> 15);
+            // The specular terms at entry b (0 without specular); each < 2^32 (prepare).
+            const std::uint32_t c15 = spec_ ? std::uint32_t(curvature_up(b)) : 0u;
+            const std::uint32_t nhn = spec_ ? std::uint32_t(nh_noise(b)) : 0u;
+            const std::uint32_t p0 = spec_ ? std::uint32_t(powers_.up(2, b)) : 0u;
+            W2 += w2d_[k] + ((detail::mul_u64(ks_[k], c15) + 32767) >> 15);
+            fixed += 2 * (nd_[k] + ((detail::mul_u64(ks_[k], nhn) + (1u << 29) - 1) >> 29));
+            for (int c = 0; c < 3; ++c) top[c] += ((t.kd[c] * nl) >> 14) + 1 + ((t.ks[c] * p0 + 32767) >> 15);
         }
         for (int c = 0; c < 3; ++c)
             if (top[c] + fixed - 16 >= 255u * 256u) return false;  // may saturate: the kink term
@@ -266,8 +266,17 @@ private:
         }
         return q + (q >> 14) + (1u << 17) + 8;
     }
-    std::uint32_t c15_[65]{}, nhn_[65]{};  // spec_curvature15 (up) and n t^(n-1) e.nh + table, at t = b / 64
-    std::uint32_t p0_[65]{};               // pow_up15 t^n at t = b / 64
+    // The specular terms at t = b / 64 (b = 0..64), from powers_: spec_curvature_over_bin (up), and
+    // n t^(n-1) e.nh + the table's error (the N.H noise term, t^(n-1) rounded up).
+    [[nodiscard]] std::uint64_t curvature_up(std::uint32_t b) const {
+        return detail::spec_curvature_over_bin_of(b, std::uint32_t(powers_.n), powers_.n >= 2 ? powers_.up(0, b) : 0,
+                                                  powers_.up(1, b));
+    }
+    [[nodiscard]] std::uint64_t nh_noise(std::uint32_t b) const {
+        return detail::mul_u64(detail::mul_u64(std::uint64_t(powers_.n), powers_.up(1, b)), std::uint64_t(e_.nh)) +
+               (e_.table15 << 14);
+    }
+    spec_powers powers_{};                 // t^(n-2), t^(n-1), t^n at t = b / 64
     std::uint32_t w2d_[MaxLights]{}, ks_[MaxLights]{}, nd_[MaxLights]{};  // per light: ceil(37/32 kd), ks, noise of N.L (maxima)
     std::uint64_t lower_limit_ = 0;        // 6 * budget * 2^28
     std::uint32_t budget_ = 0;
