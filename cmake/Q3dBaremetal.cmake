@@ -9,15 +9,15 @@
 #
 # Q3D_STACK_BYTES_<MODE>: a stack reserve per shading mode for a firmware like examples/firmware (one
 # mode, the scene drawn in bands): m0-bench's largest stack high-water mark of the mode on cortex-m0
-# (the stack_bytes column of build/m0-bench/m0-bench.csv, ./build.sh m0-bench: flat 1,964, gouraud
-# 1,700, phong 1,812, combined 2,048, adaptive 4,144 bytes) plus 512 bytes for the firmware's own
+# (the stack_bytes column of build/m0-bench/m0-bench.csv, ./build.sh m0-bench: flat 1,956, gouraud
+# 1,692, phong 1,828, combined 2,096, adaptive 3,524 bytes) plus 512 bytes for the firmware's own
 # frames (the panel driver and the double-buffered band loop: examples/firmware measures 2,268 bytes
 # in phong), rounded up to 256 bytes.
 set(Q3D_STACK_BYTES_FLAT 2560)
 set(Q3D_STACK_BYTES_GOURAUD 2304)
 set(Q3D_STACK_BYTES_PHONG 2560)
-set(Q3D_STACK_BYTES_COMBINED 2560)
-set(Q3D_STACK_BYTES_ADAPTIVE 4864)
+set(Q3D_STACK_BYTES_COMBINED 2816)
+set(Q3D_STACK_BYTES_ADAPTIVE 4096)
 
 function(q3d_baremetal target board)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "STACK_BYTES" "")

@@ -9,12 +9,13 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 dir="$out/cortex-m0/bench/m0"
 kib() { awk -v b="$1" 'BEGIN { printf "%.1f", b / 1024 }'; }
 # The benchmark's own code inside code_bytes: main (the row loops, inlined), the CRC, the counter, the
-# text output and the start-up; scene set-up (set_camera, set_lighting) is what a firmware needs too.
+# text output and the start-up (with its stack paint and high-water scan); scene set-up (set_camera,
+# set_lighting) is what a firmware needs too.
 harness_bytes() {
     arm-none-eabi-nm -S -C --defined-only "$1" | awk '
         $3 ~ /^[TtWwRr]$/ {
             name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
-            if (name ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/)
+            if (name ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|fw_stack_(paint|used|reserved)|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram|paint_below_sp)/)
                 s += ("0x" $2) + 0 }
         END { print s + 0 }'
 }
@@ -72,7 +73,7 @@ for name in "${missed[@]}"; do
     echo
     nm_rows "$dir/m0bench_$name" | awk -F'\t' '
         function part(n) {
-            if (n ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram)/) return "benchmark harness"
+            if (n ~ /^main$|^q3d_(reset_handler|fault_handler|fw_write|fw_exit|fw_stack_(paint|used|reserved)|vectors)|^(m0bench::(line|fill_stack|known_loop)|q3d::crc32)|anonymous namespace\)::(consume|full_frame|banded_frame|run_row|run_mode|print_row|static_ram|paint_below_sp)/) return "benchmark harness"
             if (n ~ /^__|^mem(cpy|set|move)$/) return "libgcc / libc (64-bit multiply and divide, memcpy)"
             if (n ~ /look_at|perspective|focal_length|sin_table|rotation|set_camera|set_lighting|shade::prepare|pow_table::build|unit_exact|orthonormal|ratio\(|operator\*\(q3d::mat4/) return "scene set-up (camera, projection, lighting, specular table)"
             if (n ~ /rasterize_triangle|edge_dda|make_plane|emit_rows|plane/) return "rasterizer (triangle set-up, edges, planes)"

@@ -43,21 +43,6 @@ void print_hex(const char* label, std::uint32_t v) {
     board::console("\n");
 }
 
-#if defined(Q3D_FW_BAREMETAL)
-void print_decimal(const char* label, std::uint32_t v) {
-    char text[11];
-    int n = 10;
-    text[n] = 0;
-    do {
-        text[--n] = static_cast<char>('0' + v % 10);
-        v /= 10;
-    } while (v != 0);
-    board::console(label);
-    board::console(text + n);
-    board::console("\n");
-}
-#endif
-
 q3d::status set_up(scene_type& sc) {
     sc.model = teapot;
     sc.yaw = q3d::degrees(-30);
@@ -109,8 +94,8 @@ int main() {
 #if defined(Q3D_FW_BAREMETAL)
     // The linker script reserves the stack (CMakeLists: the mode's Q3D_STACK_BYTES_<MODE>); say what
     // the frame used of it, and fail if it went beyond.
-    print_decimal("stack bytes used ", q3d_fw_stack_used());
-    print_decimal("stack bytes reserved ", q3d_fw_stack_reserved());
+    q3d_fw_write_number("stack bytes used ", q3d_fw_stack_used());
+    q3d_fw_write_number("stack bytes reserved ", q3d_fw_stack_reserved());
     if (q3d_fw_stack_used() > q3d_fw_stack_reserved()) return 4;
 #endif
     return 0;

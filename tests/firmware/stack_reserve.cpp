@@ -16,25 +16,12 @@ __attribute__((noinline)) std::uint32_t deep(volatile std::uint8_t* out) {
     *out = frame[1023];
     return frame[17];
 }
-
-void print_number(const char* label, std::uint32_t v) {
-    char text[12];
-    int n = 11;
-    text[n] = 0;
-    do {
-        text[--n] = static_cast<char>('0' + v % 10);
-        v /= 10;
-    } while (v != 0);
-    q3d_fw_write(label);
-    q3d_fw_write(text + n);
-    q3d_fw_write("\n");
-}
 } // namespace
 
 int main() {
     deep(&statics[0]);
     const std::uint32_t used = q3d_fw_stack_used(), reserved = q3d_fw_stack_reserved();
-    print_number("stack used ", used);
-    print_number("stack reserved ", reserved);
+    q3d_fw_write_number("stack used ", used);
+    q3d_fw_write_number("stack reserved ", reserved);
     return used > 1024 && used <= reserved ? 0 : 1;
 }

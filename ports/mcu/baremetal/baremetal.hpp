@@ -13,6 +13,7 @@
 
 extern "C" {
 void q3d_fw_write(const char* text);     // SYS_WRITE0: a NUL-terminated string to the host
+void q3d_fw_write_number(const char* label, std::uint32_t value);  // "label" "value in decimal" "\n"
 [[noreturn]] void q3d_fw_exit(int code);  // SYS_EXIT: 0 success, anything else failure
 // Bytes from the top of RAM down to the deepest word the stack has written since the last paint
 // (reset, or q3d_fw_stack_paint). Beyond the reserve it still measures, through all the free RAM;

@@ -67,6 +67,19 @@ extern "C" std::uint32_t q3d_fw_stack_reserved() { return bytes_between(&__stack
 
 extern "C" void q3d_fw_write(const char* text) { semihost(0x04, text); }
 
+extern "C" void q3d_fw_write_number(const char* label, std::uint32_t value) {
+    char text[11];
+    int n = 10;
+    text[n] = 0;
+    do {
+        text[--n] = static_cast<char>('0' + value % 10);
+        value /= 10;
+    } while (value != 0);
+    q3d_fw_write(label);
+    q3d_fw_write(text + n);
+    q3d_fw_write("\n");
+}
+
 extern "C" void q3d_fw_exit(int code) {
     // SYS_EXIT with ADP_Stopped_ApplicationExit (0x20026) for success, RunTimeErrorUnknown (0x20023)
     // else: ARMv6-M has no 64-bit form that would carry the code itself.
