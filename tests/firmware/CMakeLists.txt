@@ -33,7 +33,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   else()
     set(q3d_fw_board mps2-an386)
   endif()
-  q3d_baremetal(q3d_firmware_scene ${q3d_fw_board} STACK_BYTES ${Q3D_STACK_BYTES_ADAPTIVE})  # every mode, adaptive the deepest
+  # Its stack: every mode without vertex memory (draw_indexed's per-corner path), 4,820 bytes at the
+  # deepest on the micro:bit (q3d_fw_stack_used() at the end of main), reserved with a margin.
+  q3d_baremetal(q3d_firmware_scene ${q3d_fw_board} STACK_BYTES 5120)
 elseif(CMAKE_CROSSCOMPILING)
   target_link_options(q3d_firmware_scene PRIVATE -static)
 endif()
