@@ -62,8 +62,15 @@ group_deps() {
     esac
 }
 
-installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'ok installed'; }
-has_arch() { [ "$1" = "$(dpkg --print-architecture)" ] || dpkg --print-foreign-architectures | grep -qx "$1"; }
+# (The listings are read whole before matching: a grep -q that exits at its first match would end the
+# writer with SIGPIPE, which pipefail turns into a failure when the match comes early.)
+installed() { [[ "$(dpkg-query -W -f='${Status}' "$1" 2>/dev/null)" == *"ok installed"* ]]; }
+has_arch() {
+    [ "$1" = "$(dpkg --print-architecture)" ] && return 0
+    local archs
+    archs=$(dpkg --print-foreign-architectures)
+    grep -qx "$1" <<<"$archs"
+}
 
 # missing_of GROUP: sets missing and missing_archs to what GROUP lacks on this machine.
 missing_of() {
