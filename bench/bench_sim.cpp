@@ -102,9 +102,9 @@ struct frame_memory {
         : v0(m.vertex_count), v3(m.vertex_count), v6(m.vertex_count),
           bins(band_lines > 0 ? band_bin_entries(m.triangle_count, bands) : 0) {
         std::uint16_t* lists = bins.empty() ? nullptr : bins.data();
-        b0 = {v0.data(), lists, band_lines, bands};
-        b3 = {v3.data(), lists, band_lines, bands};
-        b6 = {v6.data(), lists, band_lines, bands};
+        b0 = {v0.data(), lists, band_lines, bands, bins.size()};
+        b3 = {v3.data(), lists, band_lines, bands, bins.size()};
+        b6 = {v6.data(), lists, band_lines, bands, bins.size()};
     }
     template <int NV>
     band_frame<NV>* get() {

@@ -47,7 +47,7 @@ q3d::rgb565 color_buffer[pixel_count];
 std::uint16_t depth_buffer[pixel_count];
 alignas(8) std::uint8_t vertex_pool[max_vertices * pool_vertex_bytes()];
 std::uint16_t bin_pool[bin_bytes(max_triangles, most_bands) / 2 + 1];
-vertex_memory vertices(vertex_pool, bin_pool);
+vertex_memory vertices(vertex_pool, bin_pool, sizeof bin_pool / sizeof bin_pool[0]);
 bench_scene scene;
 
 struct result {

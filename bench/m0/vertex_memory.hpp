@@ -52,7 +52,8 @@ using vertex_entry = q3d::clip_vertex<NV>;
 // One frame's vertex memory: `pool` holds the vertex entries, `bins` the bin lists.
 class vertex_memory {
 public:
-    constexpr vertex_memory(void* pool, std::uint16_t* bins) : pool_(pool), bins_(bins) {}
+    constexpr vertex_memory(void* pool, std::uint16_t* bins, std::size_t bin_entries)
+        : pool_(pool), bins_(bins), bin_entries_(bin_entries) {}
 
     // Before each frame: band_lines 0 = full frame.
     void start_frame(int band_lines, int height) {
@@ -75,6 +76,7 @@ public:
             f.bins = band_lines_ > 0 ? bins_ : nullptr;
             f.band_lines = band_lines_ > 0 ? band_lines_ : 1;
             f.bands = bands_;
+            f.bin_entries = bin_entries_;
             f.last_band = -1;
         }
         return &f;
@@ -98,6 +100,7 @@ private:
 #endif
     void* pool_;
     std::uint16_t* bins_;
+    std::size_t bin_entries_;
     int band_lines_ = 0, bands_ = 1;
 };
 

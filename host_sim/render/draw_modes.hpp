@@ -1,6 +1,6 @@
 // host_sim/render/draw_modes.hpp - one frame of a scene_setup in a shading mode, through lib/.
 //
-// draw_mode() picks the kernel once per draw (with_scene_features on the scene's needs) and calls the
+// draw_mode() picks the kernel once per draw (shade::with_features on the scene's needs) and calls the
 // mode's shade::draw_* with the caller's caches; the tradeoff timer and render() both use it, so the
 // time measured is the time of exactly what render() draws.
 #pragma once
@@ -8,7 +8,7 @@
 
 #include "q3d/shade/draw.hpp"
 #include "render/render.hpp"
-#include "render/scene_features.hpp"
+#include "q3d/shade/select.hpp"
 #include "render/scene_setup.hpp"
 
 namespace q3d::sim {
@@ -41,7 +41,7 @@ scene_params scene_params_of(const render_options& o);
 template <class Target, class Depth>
 status draw_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, Target& target, Depth* depth,
                  vertex_caches& vc) {
-    return with_scene_features(s.lt.features, [&](auto f) -> status {
+    return shade::with_features(s.lt.features, [&](auto f) -> status {
         constexpr unsigned F = decltype(f)::value;
         constexpr int NV = shade::smooth_varyings<F>;
         switch (mp.mode) {

@@ -7,7 +7,7 @@
 #include "q3d/depth.hpp"
 #include "q3d/shade/draw.hpp"
 #include "q3d/shade/writer.hpp"
-#include "render/scene_features.hpp"
+#include "q3d/shade/select.hpp"
 
 namespace q3d::sim {
 
@@ -58,7 +58,7 @@ bool ok_or(status st, const char* what, std::string& err) {
 // scene's lighting needs (shade/draw_checks.hpp), so pick them once per draw.
 template <class Target>
 status coverage_draw(const scene_setup& s, Target& t, depth_buffer& depth) {
-    return with_scene_features(s.lt.features, [&](auto f) {
+    return shade::with_features(s.lt.features, [&](auto f) {
         return shade::draw_flat<decltype(f)::value>(s.mesh, s.st, s.cfg, s.lt, s.spec, t, &depth);
     });
 }

@@ -73,7 +73,7 @@ std::vector<std::uint32_t> render(const soup& s, cull_mode cull, path p, int ban
     } else {
         const int bands = (H + band_lines - 1) / band_lines;
         std::vector<std::uint16_t> bins(band_bin_entries(s.m.triangle_count, bands));
-        band_frame<1> bf{fv.data(), bins.data(), band_lines, bands};
+        band_frame<1> bf{fv.data(), bins.data(), band_lines, bands, bins.size()};
         for (int frame = 0; frame < 2; ++frame)  // the second frame re-runs the vertex pass by itself
             for (int y0 = 0; y0 < H; y0 += band_lines) {
                 cfg.raster.clip = rect{0, y0, W, y0 + band_lines < H ? y0 + band_lines : H};
@@ -153,7 +153,7 @@ TEST(GeometryBandFrame, DeferredVaryingsOnlyForDrawnTriangles) {
                 } else {
                     const int bands = (H + lines - 1) / lines;
                     std::vector<std::uint16_t> bins(band_bin_entries(s.m.triangle_count, bands));
-                    band_frame<1> bf{fv.data(), bins.data(), lines, bands};
+                    band_frame<1> bf{fv.data(), bins.data(), lines, bands, bins.size()};
                     for (int y0 = 0; y0 < H; y0 += lines) {
                         cfg.raster.clip = rect{0, y0, W, y0 + lines < H ? y0 + lines : H};
                         ASSERT_EQ(draw_indexed<1>(s.m, cfg, dv, hook, paint, &bf), status::ok);
@@ -175,7 +175,7 @@ TEST(GeometryBandFrame, AnotherMeshOnALaterBandIsValidated) {
     std::vector<frame_vertex<1>> fv(std::max(s.verts.size(), bad.verts.size()));
     const int lines = 8, bands = (H + lines - 1) / lines;
     std::vector<std::uint16_t> bins(band_bin_entries(30, bands));
-    band_frame<1> bf{fv.data(), bins.data(), lines, bands};
+    band_frame<1> bf{fv.data(), bins.data(), lines, bands, bins.size()};
     span_sink sink(W, H);
     const auto vs = [&](std::uint32_t i) { return s.verts[i]; };
     const auto vb = [&](std::uint32_t i) { return bad.verts[i]; };
@@ -191,7 +191,7 @@ TEST(GeometryBandFrame, AnotherMeshOnALaterBandIsValidated) {
     soup t(13, 30);
     const auto vt = [&](std::uint32_t i) { return t.verts[i]; };
     std::vector<frame_vertex<1>> tv(t.verts.size());
-    band_frame<1> tf{tv.data(), bins.data(), lines, bands};
+    band_frame<1> tf{tv.data(), bins.data(), lines, bands, bins.size()};
     cfg.raster.clip = rect{0, 0, W, lines};
     ASSERT_EQ(draw_indexed<1>(t.m, cfg, vt, accept_all{}, sink, &tf), status::ok);
     for (auto& i : t.idx) i = static_cast<std::uint16_t>(t.verts.size() + 7);
@@ -211,6 +211,17 @@ TEST(GeometryBandFrame, BadListsAreRejectedAndNoListsFallBack) {
     const auto vertex = [&](std::uint32_t i) { return s.verts[i]; };
     band_frame<1> zero_lines{fv.data(), bins.data(), 0, 6};
     EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &zero_lines), status::bad_argument);
+    // Too few bands for the frame's rows would drop the triangles binned past the last list; bins
+    // shorter than the lists: a status, never a wrong picture.
+    const int lines = 8, bands = (H + lines - 1) / lines;
+    std::vector<std::uint16_t> enough(band_bin_entries(s.m.triangle_count, bands));
+    band_frame<1> few_bands{fv.data(), enough.data(), lines, bands - 1, enough.size()};
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &few_bands), status::bad_argument);
+    band_frame<1> short_bins{fv.data(), enough.data(), lines, bands, enough.size() - 1};
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &short_bins),
+              status::buffer_too_small);
+    band_frame<1> fits{fv.data(), enough.data(), lines, bands, enough.size()};
+    EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &fits), status::ok);
     band_frame<1> no_bins{fv.data(), nullptr, 8, 6};
     EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, &no_bins), status::ok);
     EXPECT_EQ(draw_indexed<1>(s.m, make_config(W, H), vertex, accept_all{}, sink, static_cast<band_frame<1>*>(nullptr)),

@@ -1,7 +1,7 @@
-// Misuse never corrupts memory (shade/draw_checks.hpp, issue 12 item 1): a draw clips to its target and
-// depth buffer whatever cfg.raster.clip says, an unset clip is the whole target, and a kernel missing a
-// feature the lighting needs, disagreeing position units, a null depth buffer or an unbuilt t^n table
-// are statuses. Buffers carry canaries on both sides.
+// Misuse never corrupts memory (shade/draw_checks.hpp, issue 12 item 1): a draw clips to its target
+// whatever cfg.raster.clip says, an unset clip is the whole target, and a kernel missing a feature the
+// lighting needs, disagreeing position units, a null depth buffer, one that does not cover the target
+// or an unbuilt t^n table are statuses. Buffers carry canaries on both sides.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -76,17 +76,17 @@ TEST(DrawSafety, BandDrawnWithTheFrameClipStaysInTheBand) {
     }
 }
 
-TEST(DrawSafety, DepthBufferNarrowerThanTheTargetBoundsTheDraw) {
+// A depth buffer narrower than the target is refused (buffer_too_small), nothing written.
+TEST(DrawSafety, DepthBufferNarrowerThanTheTargetIsRefused) {
     fixture f;
     guarded color(240 * 240), depth(100 * 240);
     q3d::framebuffer<q3d::rgb565> fb(reinterpret_cast<q3d::rgb565*>(color.data()), 240, 240);
     q3d::depth_buffer z(depth.data(), 100, 240);
     z.clear();
-    ASSERT_EQ(q3d::draw(f.sc, fb, &z), q3d::status::ok);
+    ASSERT_EQ(q3d::draw(f.sc, fb, &z), q3d::status::buffer_too_small);
     EXPECT_TRUE(color.intact());
     EXPECT_TRUE(depth.intact());
-    for (int y = 0; y < 240; ++y)
-        for (int x = 100; x < 240; ++x) ASSERT_EQ(color.data()[y * 240 + x], 0) << x << "," << y;
+    for (int i = 0; i < 240 * 240; ++i) ASSERT_EQ(color.data()[i], 0) << i;
 }
 
 TEST(DrawSafety, UnsetClipIsTheWholeTarget) {

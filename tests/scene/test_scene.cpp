@@ -8,23 +8,14 @@
 #include "q3d/meshes/cube.hpp"
 #include "q3d/meshes/icosphere.hpp"
 #include "q3d/scene.hpp"
+#include "scene_support.hpp"
 
 namespace {
 
 using q3d::shading;
 
-std::uint32_t fnv(const std::vector<q3d::rgb565>& px) {
-    std::uint32_t x = 2166136261u;
-    for (q3d::rgb565 p : px) x = (x ^ p.v) * 16777619u;
-    return x;
-}
-
-struct sphere {
-    std::int16_t pos[3 * 162], nrm[3 * 162];
-    std::uint16_t idx[3 * 320];
-    q3d::mesh m;
-    sphere() { EXPECT_EQ(q3d::meshes::make_icosphere(4, pos, nrm, idx, 162, 320, m), q3d::status::ok); }
-};
+using q3d_test::fnv;
+using q3d_test::sphere;
 
 template <class Scene>
 std::vector<q3d::rgb565> full_frame(const Scene& sc, int w, int h) {

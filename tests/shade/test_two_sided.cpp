@@ -55,7 +55,7 @@ void for_each_normal(Fn&& fn) {
 TEST(ShadeTwoSided, PrepareSetsTheBitOnlyWhenAsked) {
     EXPECT_EQ(two_sided_rig(false, false).lt.features & feature_two_sided, 0u);
     EXPECT_NE(two_sided_rig(true, false).lt.features & feature_two_sided, 0u);
-    EXPECT_EQ(all_features & feature_two_sided, 0u);  // with_features never strips or adds it
+    EXPECT_EQ(all_features & feature_two_sided, 0u);  // the lighting-model bits; kernel_features adds it
 }
 
 TEST(ShadeTwoSided, BackFacingNormalsAreLitAsTheirNegation) {

@@ -3,6 +3,7 @@
 //   q3d::scene<> sc;                       // one directional light, the default material, phong
 //   sc.model = q3d::meshes::cube();        // any mesh (meshc output, meshes/icosphere.hpp, ...)
 //   sc.yaw = 6000;                         // turn it (binary angles: 65536 a full turn)
+//   sc.memory = {vertex_ram, sizeof vertex_ram, bins, bin_count};  // optional: the fast path (below)
 //   status s = q3d::prepare(sc, 240, 240); // once per frame, after changing anything above
 //   s = q3d::draw(sc, framebuffer, &depth); // or q3d::draw_bands(sc, band, depth_band, 16, send)
 //
@@ -14,22 +15,49 @@
 //              are in bounding radii (the framed model is the unit sphere, about `distance` in front)
 //   material   shade::material; background: the colour draw_bands clears each band to
 //   the dial   mode (flat .. adaptive), segment_k for combined, budget_q8 for adaptive, cull, sub_bits
+//   memory     scene_memory: the caller's RAM for the fast path (below); empty: none
 // prepare() fills st, lt, spec and cfg: exactly the inputs of the calls underneath (shade/draw.hpp),
 // so a program that outgrows the scene calls shade::draw_phong<F>(sc.model, sc.st, sc.cfg, sc.lt, ...)
-// with them. cfg.raster.clip is left unset: every draw clips to its target (shade/draw_checks.hpp).
+// with them, or sets them itself (its own camera) and still draws through draw(sc, ...).
+// cfg.raster.clip is left unset: every draw clips to its target (shade/draw_checks.hpp).
 //
-// Code size: draw(sc, ...) picks the mode at run time and so links all five kernels (8 feature sets
-// each); draw<shading::gouraud>(sc, ...) links one mode, draw<shading::gouraud, 0>(sc, ...) one kernel.
+// The fast path: memory.vertices gets the vertex stage once per vertex per frame (frame_vertex.hpp:
+// transform, lighting, outcode and projection), memory.bins the triangles binned by band, so a frame
+// in bands costs about one full frame (band_frame.hpp). Size them from the mesh's counts:
+//   alignas(4) std::uint8_t vertex_ram[q3d::scene_vertex_bytes(mesh_vertices, q3d::shading::phong)];
+//   std::uint16_t bins[q3d::scene_bin_entries(mesh_triangles, 240, 16)];   // 240 rows in 16-line bands
+// scene_vertex_bytes(n, mode, features) is exact for a fixed feature set; without features it covers
+// any lighting, without a mode any mode. A full-frame draw uses vertices only; a draw into a band
+// uses the bins too (without them every band re-runs the vertex stage). Bands must come in order
+// within a frame (render_bands' order; a band at the frame's top starts a frame, and its height is
+// the band height the bins are used for) and nothing may change between them. Without memory the
+// draw still works and needs no RAM, at a cost: the vertex stage runs for every triangle corner
+// (x86-64, bunny 240x240 gouraud: 10.90 M instructions against 4.45 M with memory; Cortex-M0:
+// 29.1 M against 8.6 M), and in bands for every band (teapot gouraud, 16-line bands, Cortex-M0:
+// 403 M against 11.8 M). RAM: bunny (1,839 vertices, 3,674 triangles) gouraud 73,560 bytes of
+// vertices + 7,596 bytes of bins for 30 bands (docs/performance.md, "Vertex stage and bands").
+// A draw writes the memory and the scene's band bookkeeping (mutable): one draw at a time per scene.
+//
+// Kernels and code size: draw(sc, ...) picks the mode at run time and so links all five kernels (16
+// feature sets each, shade/select.hpp); draw<shading::gouraud>(sc, ...) links one mode and its 16
+// feature sets; draw<shading::gouraud, 0>(sc, ...) links one kernel: the documented form for
+// firmware, with the features its lighting needs (sc.lt.features after prepare; a kernel missing
+// one draws status::unsupported, never a wrong light). hello.cpp and examples/firmware use it.
 // Memory: the scene owns its t^n table, (2^SpecularBits + 1) * 2 bytes (2050 at the default 10 bits;
 // SpecularBits = 0: no table, for scenes without specular light). Not copyable (the table points into
 // it). Errors: prepare returns status::bad_argument for a mesh without positions or a size the
 // framing or the lighting rejects (see fit.hpp, setup.hpp), unsupported for specular light with
-// SpecularBits = 0; draw returns what the draw underneath returns.
+// SpecularBits = 0. draw checks what prepare checked, as the mesh or the fields may have changed
+// since (shade/draw_checks.hpp: null positions, buffers, units, features; the pipeline: indices,
+// viewport, sub_bits), and the memory: vertices smaller than scene_vertex_bytes or not aligned to 4,
+// bins smaller than the bands need: status::buffer_too_small / bad_argument, nothing drawn.
 // Cost: prepare is per-frame setup (two passes over the vertices for the bounding sphere, cheaper than
 // the draw's own vertex stage; the t^n table only when the shininess changes); draw is the kernel's.
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
 
 #include "q3d/band.hpp"
 #include "q3d/draw2d.hpp"
@@ -50,6 +78,85 @@ enum class shading : std::uint8_t { flat, gouraud, phong, combined, adaptive };
 
 // draw<Mode, Features>: the default takes the features from the prepared lighting, once per draw.
 inline constexpr unsigned features_of_lighting = ~0u;
+
+// The varyings a vertex of Mode carries with Features: the NV of its frame_vertex memory.
+template <shading Mode, unsigned Features>
+inline constexpr int mode_varyings = Mode == shading::flat      ? 0
+                                     : Mode == shading::gouraud ? shade::gouraud_varyings
+                                     : Mode == shading::adaptive ? shade::adaptive_varyings<Features>
+                                                                 : shade::smooth_varyings<Features>;
+
+namespace detail {
+// The largest frame_vertex of Mode over the feature sets F within `features`.
+template <shading Mode, unsigned... F>
+[[nodiscard]] constexpr std::size_t vertex_entry_bytes(unsigned features, std::integer_sequence<unsigned, F...>) {
+    std::size_t bytes = 0;
+    const std::size_t entry[] = {sizeof(frame_vertex<mode_varyings<Mode, F>>)...};
+    for (unsigned f = 0; f < sizeof...(F); ++f)
+        if ((f & ~features) == 0 && entry[f] > bytes) bytes = entry[f];
+    return bytes;
+}
+template <shading Mode>
+[[nodiscard]] constexpr std::size_t vertex_entry_bytes(unsigned features) {
+    return vertex_entry_bytes<Mode>(features, std::make_integer_sequence<unsigned, shade::kernel_features + 1>{});
+}
+} // namespace detail
+
+// Bytes of scene_memory::vertices for a mesh of vertex_count vertices drawn in `mode` with a lighting
+// whose features lie within `features` (the default: any lighting).
+[[nodiscard]] constexpr std::size_t scene_vertex_bytes(std::uint32_t vertex_count, shading mode,
+                                                       unsigned features = shade::kernel_features) {
+    std::size_t entry = 0;
+    switch (mode) {
+    case shading::flat: entry = detail::vertex_entry_bytes<shading::flat>(features); break;
+    case shading::gouraud: entry = detail::vertex_entry_bytes<shading::gouraud>(features); break;
+    case shading::phong: entry = detail::vertex_entry_bytes<shading::phong>(features); break;
+    case shading::combined: entry = detail::vertex_entry_bytes<shading::combined>(features); break;
+    case shading::adaptive: entry = detail::vertex_entry_bytes<shading::adaptive>(features); break;
+    }
+    return entry * vertex_count;
+}
+
+// The same for a scene whose mode is chosen at run time: the largest of every mode.
+[[nodiscard]] constexpr std::size_t scene_vertex_bytes(std::uint32_t vertex_count) {
+    std::size_t bytes = 0;
+    for (const shading m : {shading::flat, shading::gouraud, shading::phong, shading::combined, shading::adaptive})
+        if (scene_vertex_bytes(vertex_count, m) > bytes) bytes = scene_vertex_bytes(vertex_count, m);
+    return bytes;
+}
+
+// uint16 entries of scene_memory::bins for a mesh of triangle_count triangles in a frame of `height`
+// rows drawn in bands of band_lines rows (band_bin_entries of ceil(height / band_lines) bands).
+[[nodiscard]] constexpr std::size_t scene_bin_entries(std::uint32_t triangle_count, int height, int band_lines) {
+    return band_lines > 0 && height > 0 ? band_bin_entries(triangle_count, (height + band_lines - 1) / band_lines) : 0;
+}
+
+// The caller's RAM for the fast path (top of the file); all empty: no memory, the slow path.
+struct scene_memory {
+    void* vertices = nullptr;       // scene_vertex_bytes(...) bytes, aligned to 4
+    std::size_t vertex_bytes = 0;   // bytes `vertices` holds
+    std::uint16_t* bins = nullptr;  // scene_bin_entries(...) entries, or nullptr: bands without bins
+    std::size_t bin_entries = 0;    // entries `bins` holds
+};
+
+namespace detail {
+// The band_frame of each vertex size the modes use, over scene_memory: which band of which frame the
+// memory holds (the scene's bookkeeping, set by draw).
+struct scene_bands {
+    band_frame<0> f0{};
+    band_frame<3> f3{};
+    band_frame<6> f6{};
+    int nv = -1;      // the NV whose band_frame holds the frame in progress (-1: none)
+    int last_y0 = 0;  // the first row of the band drawn last
+    template <int NV>
+    band_frame<NV>& get() {
+        static_assert(NV == 0 || NV == 3 || NV == 6, "a band_frame member for this NV");
+        if constexpr (NV == 0) return f0;
+        else if constexpr (NV == 3) return f3;
+        else return f6;
+    }
+};
+} // namespace detail
 
 // One white-ish directional light from the upper left front, a white ambient light.
 template <int MaxLights>
@@ -94,6 +201,9 @@ struct scene {
 
     int spec_shininess = 0;  // the shininess the table holds (0: none yet)
     std::uint16_t spec_storage[SpecularBits > 0 ? (1 << SpecularBits) + 1 : 1]{};
+
+    scene_memory memory{};                 // the caller's; set before drawing
+    mutable detail::scene_bands bands{};   // set by draw: which band of which frame memory holds
 };
 
 namespace detail {
@@ -143,22 +253,75 @@ template <int L, int B>
     return s == status::ok ? detail::prepare_lighting(sc) : s;
 }
 
+namespace detail {
+
+// The mode's shade::draw_* with the scene's inputs and `memory` (a clip_vertex, frame_vertex or
+// band_frame pointer, shade/draw.hpp).
+template <shading Mode, unsigned Features, int L, int B, class Target, class Depth, class Memory>
+[[nodiscard]] status draw_kernel(const scene<L, B>& sc, Target& target, Depth* depth, Memory* memory) {
+    if constexpr (Mode == shading::flat) {
+        return shade::draw_flat<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
+    } else if constexpr (Mode == shading::gouraud) {
+        return shade::draw_gouraud<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
+    } else if constexpr (Mode == shading::phong) {
+        return shade::draw_phong<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
+    } else if constexpr (Mode == shading::combined) {
+        return shade::draw_combined<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.segment_k,
+                                              memory);
+    } else {
+        return shade::draw_adaptive<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.budget_q8, 6,
+                                              memory);
+    }
+}
+
+// The band_frame for a draw of rows [rows.y0, rows.y1): the frame in progress, or a new one when this
+// band is not below the last (a new frame) or the memory or the vertex size changed.
+template <int NV, int L, int B>
+[[nodiscard]] band_frame<NV>& band_frame_for(const scene<L, B>& sc, frame_vertex<NV>* vertices, rect rows) {
+    scene_bands& state = sc.bands;
+    band_frame<NV>& bf = state.template get<NV>();
+    const bool same = state.nv == NV && rows.y0 > state.last_y0 && bf.vertices == vertices &&
+                      bf.bins == sc.memory.bins && bf.bin_entries == sc.memory.bin_entries;
+    state.last_y0 = rows.y0;
+    if (same) return bf;
+    const int bottom = sc.cfg.viewport_y + sc.cfg.height, lines = rows.height();
+    bf = band_frame<NV>{vertices, sc.memory.bins, lines, bottom > lines ? (bottom + lines - 1) / lines : 1,
+                        sc.memory.bin_entries};
+    state.nv = NV;
+    return bf;
+}
+
+// Mode with Features through the scene's memory: none, the vertices (a full frame) or the vertices and
+// the bins (a band; see the top of the file).
+template <shading Mode, unsigned Features, int L, int B, class Target, class Depth>
+[[nodiscard]] status draw_with_memory(const scene<L, B>& sc, Target& target, Depth* depth) {
+    constexpr int NV = mode_varyings<Mode, Features>;
+    const scene_memory& mem = sc.memory;
+    if (mem.vertices == nullptr) return draw_kernel<Mode, Features>(sc, target, depth, static_cast<clip_vertex<NV>*>(nullptr));
+    if (mem.vertex_bytes < sizeof(frame_vertex<NV>) * std::size_t(sc.model.vertex_count)) return status::buffer_too_small;
+    if (reinterpret_cast<std::uintptr_t>(mem.vertices) % alignof(frame_vertex<NV>) != 0) return status::bad_argument;
+    auto* const vertices = static_cast<frame_vertex<NV>*>(mem.vertices);
+    const rect rows = shade::drawn_rect(shade::target_clip(sc.cfg.raster.clip, target), sc.cfg);
+    const bool whole = rows.y0 <= sc.cfg.viewport_y && rows.y1 >= sc.cfg.viewport_y + sc.cfg.height;
+    if (mem.bins == nullptr || whole || rows.empty() || !shade::detail::valid_view(target)) {
+        if (!rows.empty()) sc.bands.nv = -1;  // the vertices get overwritten: no frame in progress
+        return draw_kernel<Mode, Features>(sc, target, depth, vertices);
+    }
+    return draw_kernel<Mode, Features>(sc, target, depth, &band_frame_for(sc, vertices, rows));
+}
+
+} // namespace detail
+
 // One mode, compiled in; depth: a depth_buffer* (cleared by the caller) or nullptr for none.
+// Features: a fixed feature set (one kernel linked), or features_of_lighting: the lighting's, picked
+// once per draw (shade::with_features: every feature set linked).
 template <shading Mode, unsigned Features = features_of_lighting, int L, int B, class Target, class Depth>
 [[nodiscard]] status draw(const scene<L, B>& sc, Target& target, Depth* depth) {
     if constexpr (Features == features_of_lighting) {
         return shade::with_features(sc.lt.features,
                                     [&](auto f) { return draw<Mode, decltype(f)::value>(sc, target, depth); });
-    } else if constexpr (Mode == shading::flat) {
-        return shade::draw_flat<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth);
-    } else if constexpr (Mode == shading::gouraud) {
-        return shade::draw_gouraud<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth);
-    } else if constexpr (Mode == shading::phong) {
-        return shade::draw_phong<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth);
-    } else if constexpr (Mode == shading::combined) {
-        return shade::draw_combined<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.segment_k);
     } else {
-        return shade::draw_adaptive<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.budget_q8);
+        return detail::draw_with_memory<Mode, Features>(sc, target, depth);
     }
 }
 
@@ -202,7 +365,9 @@ template <class Format, int L, int B, class DrawFn, class DoneFn>
         done);
 }
 
-// draw_bands(sc, ...): sc.mode at run time; draw_bands<shading::gouraud>(sc, ...): one mode linked.
+// draw_bands(sc, ...): sc.mode at run time; draw_bands<shading::gouraud>(sc, ...): one mode linked;
+// draw_bands<shading::gouraud, 0>(sc, ...): one kernel. With sc.memory's bins, each band draws only
+// its own triangles (the top of the file).
 template <class Format, int L, int B, class DoneFn>
 [[nodiscard]] status draw_bands(const scene<L, B>& sc, Format* color_band, std::uint16_t* depth_band, int band_lines,
                                 DoneFn&& done) {
@@ -210,11 +375,11 @@ template <class Format, int L, int B, class DoneFn>
                            [&](auto& band, auto* z) { return draw(sc, band, z); }, done);
 }
 
-template <shading Mode, class Format, int L, int B, class DoneFn>
+template <shading Mode, unsigned Features = features_of_lighting, class Format, int L, int B, class DoneFn>
 [[nodiscard]] status draw_bands(const scene<L, B>& sc, Format* color_band, std::uint16_t* depth_band, int band_lines,
                                 DoneFn&& done) {
     return draw_bands_with(sc, color_band, depth_band, band_lines,
-                           [&](auto& band, auto* z) { return draw<Mode>(sc, band, z); }, done);
+                           [&](auto& band, auto* z) { return draw<Mode, Features>(sc, band, z); }, done);
 }
 
 } // namespace q3d

@@ -20,7 +20,9 @@
 //
 // Lists: `bins` holds band_bin_entries(triangle_count, bands) uint16: a next-triangle link per
 // triangle, then head, tail, cursor and last-row per list (bands + 1 lists). Limits: triangle_count
-// <= 65535 (links are uint16), bands >= 1; otherwise the draw returns status::bad_argument.
+// <= 65535 (links are uint16), bands >= 1 and bands * band_lines at least the viewport's last row
+// (viewport_y + height: a triangle binned past the last list would be dropped), otherwise the draw
+// returns status::bad_argument; bin_entries below band_bin_entries: status::buffer_too_small.
 // RAM, 240x240 in 8-line bands (30 bands), bunny (1,839 vertices, 3,674 triangles) at NV = 3:
 // 73,560 bytes of vertices + 7,596 bytes of lists (docs/performance.md has the table).
 #pragma once
@@ -38,6 +40,7 @@ struct band_frame {
     std::uint16_t* bins = nullptr;         // band_bin_entries(mesh.triangle_count, bands) entries
     int band_lines = 0;                    // rows per band (render_bands' band_lines)
     int bands = 0;                         // bands per frame: ceil(frame height / band_lines)
+    std::size_t bin_entries = 0;           // entries `bins` holds (the draw checks them)
     int last_band = -1;                    // set by the draw: the band drawn last (-1: none yet)
     // Set by the draw at a frame's first band: the mesh its indices were validated for. A later band
     // of the same mesh skips validate_indices (a pass over every index, ~90 k Cortex-M0 instructions

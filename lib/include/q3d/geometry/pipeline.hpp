@@ -242,6 +242,8 @@ template <int NV, class VertexFn, class TriangleFn, class SpanFn>
         return draw_indexed<NV>(m, cfg, vertex, triangle, span, static_cast<clip_vertex<NV>*>(nullptr));
     if (bf->bins == nullptr) return draw_indexed<NV>(m, cfg, vertex, triangle, span, bf->vertices);
     if (bf->band_lines <= 0 || bf->bands <= 0 || m.triangle_count > 65535u) return status::bad_argument;
+    if (std::int64_t(bf->bands) * bf->band_lines < std::int64_t(cfg.viewport_y) + cfg.height) return status::bad_argument;
+    if (bf->bin_entries < band_bin_entries(m.triangle_count, bf->bands)) return status::buffer_too_small;
     const int y0 = cfg.raster.clip.y0 > 0 ? cfg.raster.clip.y0 : 0;
     const int band = y0 / bf->band_lines;
     const bool same_mesh = bf->mesh_indices == m.indices && bf->mesh_positions == m.positions &&

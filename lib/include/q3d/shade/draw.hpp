@@ -6,9 +6,10 @@
 // Features are the feature_* bits (light.hpp) the kernel is compiled for; use lighting.features, at
 // compile time when the scene is fixed, or through with_features() (select.hpp) once per draw. A
 // feature bit set that the lighting does not need only costs time; one missing is status::unsupported.
-// Every draw first runs check_draw (draw_checks.hpp): its clip is cfg.raster.clip (rect{}: the whole
-// target) intersected with the target's and the depth buffer's bounds, so no draw writes outside them.
-// depth: nullptr with Depth = no_depth, else a depth_buffer covering the target's rows.
+// Every draw first runs check_draw (draw_checks.hpp, through checked_draw): its clip is cfg.raster.clip
+// (rect{}: the whole target) intersected with the target's bounds, so no draw writes outside them.
+// depth: nullptr with Depth = no_depth, else a depth_buffer covering every pixel the draw may write
+// (else status::buffer_too_small).
 // cache: optional, NV as the mode needs (flat 0, gouraud 3, smooth modes smooth_varyings<Features>, 3 or 6):
 //   clip_vertex<NV>[mesh.vertex_count] (a vertex cache), frame_vertex<NV>[mesh.vertex_count] (geometry
 //   once per vertex: outcodes and projections too) or a band_frame<NV> (banded frames, band_frame.hpp);
@@ -35,12 +36,12 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
 [[nodiscard]] status draw_flat(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
                                Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    flat_shader<Target, Depth> shader(target, depth);
-    flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader,
-                                                                rows_are_small(st.xf.model_view, 3)};
-    return draw_indexed<0>(m, c, position_vertex{&m, &st, rows_are_small(st.xf.mvp)}, tri, shader, cache);
+    return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) {
+        flat_shader<Target, Depth> shader(target, depth);
+        flat_triangle<Features, MaxLights, Target, Depth, Spec> tri{&m, &st, &lt, &spec, &shader,
+                                                                    rows_are_small(st.xf.model_view, 3)};
+        return draw_indexed<0>(m, c, position_vertex{&m, &st, rows_are_small(st.xf.mvp)}, tri, shader, cache);
+    });
 }
 
 template <unsigned Features, class Target, class Depth, int MaxLights, class Spec,
@@ -48,11 +49,11 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Spe
 [[nodiscard]] status draw_gouraud(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                   const lighting<MaxLights>& lt, const Spec& spec, Target& target, Depth* depth,
                                   Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    gouraud_shader<Target, Depth> shader(target, depth);
-    return draw_indexed<gouraud_varyings>(m, c, gouraud_vertex<Features, MaxLights, Spec>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
-                                          accept_all{}, shader, cache);
+    return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) {
+        gouraud_shader<Target, Depth> shader(target, depth);
+        gouraud_vertex<Features, MaxLights, Spec> vertex{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)};
+        return draw_indexed<gouraud_varyings>(m, c, vertex, accept_all{}, shader, cache);
+    });
 }
 
 template <unsigned Features, class Target, class Depth, int MaxLights,
@@ -60,11 +61,11 @@ template <unsigned Features, class Target, class Depth, int MaxLights,
 [[nodiscard]] status draw_phong(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                 const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                 Depth* depth, Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
-    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, accept_all{}, shader,
-                                                   cache);
+    return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) {
+        phong_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec);
+        smooth_vertex<Features> vertex{&m, &st, rows_are_small(st.xf.mvp)};
+        return draw_indexed<smooth_varyings<Features>>(m, c, vertex, accept_all{}, shader, cache);
+    });
 }
 
 template <unsigned Features, partial_segment Partial = partial_segment::reciprocal, class Target, class Depth,
@@ -72,11 +73,11 @@ template <unsigned Features, partial_segment Partial = partial_segment::reciproc
 [[nodiscard]] status draw_combined(const mesh& m, const shade_transform& st, const draw_config& cfg,
                                    const lighting<MaxLights>& lt, const specular_table& spec, Target& target,
                                    Depth* depth, int k, Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
-    return draw_indexed<smooth_varyings<Features>>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, accept_all{}, shader,
-                                                   cache);
+    return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) {
+        combined_shader<Target, Depth, Features, MaxLights, Partial> shader(target, depth, lt, spec, k);
+        smooth_vertex<Features> vertex{&m, &st, rows_are_small(st.xf.mvp)};
+        return draw_indexed<smooth_varyings<Features>>(m, c, vertex, accept_all{}, shader, cache);
+    });
 }
 
 // budget_q8: the error budget in LSB << 8 (256 = 1 LSB); k_max: the longest segments allowed.
@@ -91,13 +92,13 @@ template <unsigned Features, class Target, class Depth, int MaxLights,
                                          const draw_config& cfg, const lighting<MaxLights>& lt,
                                          const specular_table& spec, Target& target, Depth* depth,
                                          std::uint32_t budget_q8, int k_max = 6, Vertices* cache = nullptr) {
-    draw_config c{};
-    if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-    adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
-    shader.set_tuning(tuning);
-    shader.set_sub_bits(c.raster.sub_bits);
-    return draw_indexed<adaptive_varyings<Features>>(m, c, adaptive_vertex<Features, MaxLights>{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)},
-                                                     shader.triangle_hook(), shader, cache);
+    return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) {
+        adaptive_shader<Target, Depth, Features, MaxLights> shader(target, depth, lt, spec, budget_q8, k_max);
+        shader.set_tuning(tuning);
+        shader.set_sub_bits(c.raster.sub_bits);
+        adaptive_vertex<Features, MaxLights> vertex{&m, &st, &lt, &spec, rows_are_small(st.xf.mvp)};
+        return draw_indexed<adaptive_varyings<Features>>(m, c, vertex, shader.triangle_hook(), shader, cache);
+    });
 }
 template <unsigned Features, class Target, class Depth, int MaxLights,
           class Vertices = clip_vertex<adaptive_varyings<Features>>>

@@ -71,7 +71,8 @@ inline constexpr unsigned feature_local_viewer = 4u;  // a local viewer: V (and 
 inline constexpr unsigned all_features = 7u;
 // Two-sided lighting (for open meshes drawn without culling): where the normal points away from the
 // viewer (N.V < 0) it is negated before lighting, so the back of a surface is lit like its front. Not
-// in all_features (the lighting-model bits with_features dispatches): a caller adds it to F itself.
+// in all_features (the lighting-model bits); with_features dispatches it too (kernel_features,
+// select.hpp).
 // Off, it costs nothing; on, one dot product and a select per evaluated point.
 inline constexpr unsigned feature_two_sided = 8u;
 // Not a scene's feature: the adaptive kernel adds it to F for its triangles that every directional
