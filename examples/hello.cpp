@@ -11,6 +11,10 @@ static std::uint16_t depth[240 * 240];
 
 static void report(const char* ppm_path);
 
+// One kernel linked: phong for the features the default light and material need (q3d/scene.hpp).
+constexpr q3d::shading mode = q3d::shading::phong;
+constexpr unsigned features = q3d::shade::feature_specular;
+
 int main(int argc, char** argv) {
     q3d::framebuffer<q3d::rgb565> image(pixels, 240, 240);
     q3d::depth_buffer z(depth, 240, 240);
@@ -19,7 +23,7 @@ int main(int argc, char** argv) {
     sc.model = q3d::meshes::cube();
     sc.yaw = q3d::degrees(-30);
     sc.pitch = q3d::degrees(20);
-    if (q3d::prepare(sc, 240, 240) != q3d::status::ok || q3d::draw(sc, image, &z) != q3d::status::ok) return 1;
+    if (!q3d::is_ok(q3d::prepare(sc, 240, 240)) || !q3d::is_ok(q3d::draw<mode, features>(sc, image, &z))) return 1;
     report(argc > 1 ? argv[1] : nullptr);
     return 0;
 }

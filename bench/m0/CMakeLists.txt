@@ -3,7 +3,7 @@
 #   m0bench_<mode>       one program per shading mode (flat gouraud phong combined adaptive): only that
 #                        mode's kernel is linked, so its code size is the mode's
 #   m0bench_all          all five modes chosen at run time (the size table), features fixed
-#   m0bench_all_features all five modes and all 8 feature sets chosen at run time (shade::with_features)
+#   m0bench_all_features all five modes and all 16 feature sets chosen at run time (shade::with_features)
 # Q3D_M0_BENCH_HW_DIVIDE (Cortex-M0 builds only): link divider_model.S, the instruction-count model of
 # ports/mcu's RP2040 divider hook (run.sh's cortex-m0+hwdiv rows).
 # Q3D_M0_BENCH_MESHES: the folder holding m0_bunny.hpp, m0_teapot.hpp, m0_sphere.hpp, m0_icosphere.hpp

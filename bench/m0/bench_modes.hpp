@@ -4,17 +4,16 @@
 // that mode's kernel, as a firmware with one mode would; M0_BENCH_MODE 5 links all five, chosen at run
 // time (the size table's "all modes" program). The feature set is the scene's, fixed at compile time
 // (feature_specular), unless M0_BENCH_RUNTIME_FEATURES: then shade::with_features picks it per draw and
-// all 8 feature sets are linked.
+// all 16 feature sets are linked.
 //
-// Every draw gets caller-owned vertex memory (vertex_memory.hpp); vertex_bytes() tells what a mode needs.
+// Every draw goes through the front door, q3d::draw<Mode, Features>(scene, ...) (q3d/scene.hpp), with
+// the caller-owned memory of its fast path (scene_memory, m0_bench.cpp); vertex_bytes() tells what a
+// mode needs.
 #pragma once
 #include <cstdint>
-#include <tuple>
 
 #include "bench_scene.hpp"
-#include "vertex_memory.hpp"
-#include "q3d/shade/draw.hpp"
-#include "q3d/shade/select.hpp"
+#include "q3d/scene.hpp"
 
 #ifndef M0_BENCH_MODE
 #error "M0_BENCH_MODE: 0 flat, 1 gouraud, 2 phong, 3 combined, 4 adaptive, 5 all"
@@ -40,42 +39,15 @@ struct row {
 using target_type = q3d::framebuffer<q3d::rgb565>;
 using depth_type = q3d::depth_buffer;
 
-// The NV of a draw_* function's cache parameter (its last), read from its declaration, so the
-// benchmark follows whatever each mode's vertex stage carries (adaptive may carry more than phong).
-template <class T>
-struct cache_nv;
-template <int NV>
-struct cache_nv<q3d::clip_vertex<NV>*> {
-    static constexpr int value = NV;
-};
-template <class R, class... Args>
-constexpr int last_parameter_nv(R (*)(Args...)) {
-    return cache_nv<std::tuple_element_t<sizeof...(Args) - 1, std::tuple<Args...>>>::value;
-}
-
-// Varyings per vertex of a mode's vertex stage, for the features F (unevaluated: links nothing).
-template <unsigned F>
-[[nodiscard]] constexpr int varyings(mode m) {
-    namespace sh = q3d::shade;
-    using spec = sh::specular_table;
-    using D = depth_type;
-    switch (m) {
-    case mode::flat: return last_parameter_nv(decltype(&sh::draw_flat<F, target_type, D, 1, spec>){});
-    case mode::gouraud: return last_parameter_nv(decltype(&sh::draw_gouraud<F, target_type, D, 1, spec>){});
-    case mode::phong: return last_parameter_nv(decltype(&sh::draw_phong<F, target_type, D, 1>){});
-    case mode::combined:
-        return last_parameter_nv(decltype(&sh::draw_combined<F, sh::partial_segment::reciprocal, target_type, D, 1>){});
-    default: return last_parameter_nv(decltype(&sh::draw_adaptive<F, target_type, D, 1>){});
-    }
-}
-
 // Bytes of vertex memory per mesh vertex for mode m (the scene's features).
-[[nodiscard]] constexpr std::uint32_t vertex_bytes(mode m) { return entry_bytes(varyings<scene_features>(m)); }
+[[nodiscard]] constexpr std::uint32_t vertex_bytes(mode m) {
+    return static_cast<std::uint32_t>(q3d::scene_vertex_bytes(1, q3d::shading(int(m)), scene_features));
+}
 
 // Per vertex, the largest entry this program can need.
 [[nodiscard]] constexpr std::uint32_t pool_vertex_bytes() {
 #if defined(M0_BENCH_RUNTIME_FEATURES)
-    return entry_bytes(6);
+    return static_cast<std::uint32_t>(q3d::scene_vertex_bytes(1));
 #else
     std::uint32_t b = 0;
     for (int m = 0; m < int(mode::all); ++m)
@@ -84,39 +56,30 @@ template <unsigned F>
 #endif
 }
 
-template <unsigned F, class Target, class Depth>
-q3d::status draw_with(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d,
-                      vertex_memory& vm) {
-    namespace sh = q3d::shade;
-    if constexpr (linked(mode::flat))
-        if (r.shading == mode::flat) return sh::draw_flat<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::flat)>());
-    if constexpr (linked(mode::gouraud))
-        if (r.shading == mode::gouraud)
-            return sh::draw_gouraud<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::gouraud)>());
-    if constexpr (linked(mode::phong))
-        if (r.shading == mode::phong)
-            return sh::draw_phong<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, vm.get<varyings<F>(mode::phong)>());
-    if constexpr (linked(mode::combined))
-        if (r.shading == mode::combined)
-            return sh::draw_combined<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.k,
-                                        vm.get<varyings<F>(mode::combined)>());
-    if constexpr (linked(mode::adaptive))
-        if (r.shading == mode::adaptive)
-            return sh::draw_adaptive<F>(s.mesh, s.st, cfg, s.lt, s.spec, t, d, r.budget_q8, 6,
-                                        vm.get<varyings<F>(mode::adaptive)>());
-    return q3d::status::bad_argument;
-}
-
-template <class Target, class Depth>
-q3d::status draw(const bench_scene& s, const q3d::draw_config& cfg, const row& r, Target& t, Depth* d,
-                 vertex_memory& vm) {
+// The scene's features, fixed (one kernel a mode) or picked per draw from the lighting.
 #if defined(M0_BENCH_RUNTIME_FEATURES)
-    return q3d::shade::with_features(s.lt.features, [&](auto f) {
-        return draw_with<decltype(f)::value>(s, cfg, r, t, d, vm);
-    });
+inline constexpr unsigned draw_features = q3d::features_of_lighting;
 #else
-    return draw_with<scene_features>(s, cfg, r, t, d, vm);
+inline constexpr unsigned draw_features = scene_features;
 #endif
+
+// One draw of row r through the front door (q3d::draw<Mode, Features>, q3d/scene.hpp).
+template <class Target, class Depth>
+q3d::status draw(bench_scene& s, const row& r, Target& t, Depth* d) {
+    using q3d::shading;
+    s.segment_k = r.k;
+    s.budget_q8 = r.budget_q8;
+    if constexpr (linked(mode::flat))
+        if (r.shading == mode::flat) return q3d::draw<shading::flat, draw_features>(s, t, d);
+    if constexpr (linked(mode::gouraud))
+        if (r.shading == mode::gouraud) return q3d::draw<shading::gouraud, draw_features>(s, t, d);
+    if constexpr (linked(mode::phong))
+        if (r.shading == mode::phong) return q3d::draw<shading::phong, draw_features>(s, t, d);
+    if constexpr (linked(mode::combined))
+        if (r.shading == mode::combined) return q3d::draw<shading::combined, draw_features>(s, t, d);
+    if constexpr (linked(mode::adaptive))
+        if (r.shading == mode::adaptive) return q3d::draw<shading::adaptive, draw_features>(s, t, d);
+    return q3d::status::bad_argument;
 }
 
 } // namespace m0bench

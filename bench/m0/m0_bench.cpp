@@ -4,13 +4,14 @@
 // -icount shift=0) and requires the host's CRCs. Output lines (comma-separated):
 //   calibration,EXPECTED,MEASURED       the known loop (counter.hpp)
 //   static,BYTES                        static RAM besides the frame buffers and the vertex memory pools
-//   memory,KIND                         the vertex memory the draws get (vertex_memory.hpp)
+//   memory,KIND                         the vertex memory the draws get (scene_memory, q3d/scene.hpp)
 //   row,SCENE,MODE,K,BUDGET,BAND_LINES,INSTRUCTIONS,PIXELS,RAM_BYTES,CRC32,STACK_BYTES,VERTEX_BYTES
 //   error,SCENE,MODE,STATUS             a draw that did not return ok (the program then exits 1)
 // INSTRUCTIONS: clearing the colour and depth buffers (or each band) and drawing, not the CRC;
 // PIXELS: pixels the mesh covers (depth written); RAM_BYTES: colour + depth (frame or band) + the
-// vertex memory (vertex_memory.hpp) + the program's other static RAM (scene, lighting, specular table) +
-// the stack high-water.
+// vertex memory (the scene's: frame vertices, and bins in bands) + the program's other static RAM (the
+// scene with its specular table) + the stack high-water.
+// Every frame is drawn through the front door: q3d::draw<Mode, Features>(scene, ...) (q3d/scene.hpp).
 #include <cstdint>
 
 #include "bench_modes.hpp"
@@ -41,14 +42,24 @@ constexpr std::uint32_t max_of(std::uint32_t a, std::uint32_t b) { return a > b 
 constexpr std::uint32_t max_vertices = max_of(m0_bunny.vertex_count, max_of(m0_teapot.vertex_count, m0_sphere.vertex_count));
 constexpr std::uint32_t max_triangles =
     max_of(m0_bunny.triangle_count, max_of(m0_teapot.triangle_count, m0_sphere.triangle_count));
-constexpr int most_bands = frame_height / 8;  // the smallest band choice
+constexpr int fewest_lines = 8;  // the smallest band choice: the most bands
 
 q3d::rgb565 color_buffer[pixel_count];
 std::uint16_t depth_buffer[pixel_count];
 alignas(8) std::uint8_t vertex_pool[max_vertices * pool_vertex_bytes()];
-std::uint16_t bin_pool[bin_bytes(max_triangles, most_bands) / 2 + 1];
-vertex_memory vertices(vertex_pool, bin_pool, sizeof bin_pool / sizeof bin_pool[0]);
+std::uint16_t bin_pool[q3d::scene_bin_entries(max_triangles, frame_height, fewest_lines)];
 bench_scene scene;
+
+// The scene's memory for a frame: the vertices, and the bins in bands (band_lines > 0).
+void set_memory(int band_lines) {
+    scene.memory = {vertex_pool, sizeof vertex_pool, band_lines > 0 ? bin_pool : nullptr,
+                    band_lines > 0 ? sizeof bin_pool / sizeof bin_pool[0] : 0};
+}
+
+// Bin-list bytes of a frame in `bands` bands (0 for a full frame).
+constexpr std::uint32_t bin_bytes(std::uint32_t triangles, int bands) {
+    return bands > 1 ? static_cast<std::uint32_t>(q3d::band_bin_entries(triangles, bands) * sizeof(std::uint16_t)) : 0;
+}
 
 struct result {
     q3d::status status = q3d::status::ok;
@@ -70,7 +81,7 @@ result full_frame(const row& r) {
     q3d::depth_buffer z(depth_buffer, frame_width, frame_height);
     q3d::clear(fb, q3d::rgb565::from_rgb8(0, 0, 0));
     z.clear(0xFFFF);
-    res.status = draw(scene, scene.cfg, r, fb, &z, vertices);
+    res.status = draw(scene, r, fb, &z);
     res.instructions = instructions_now() - t0;
     consume(crc, res.pixels, color_buffer, depth_buffer, pixel_count);
     res.crc = crc.value();
@@ -86,9 +97,7 @@ result banded_frame(const row& r) {
         frame_width, frame_height, r.band_lines, color_buffer, depth_buffer,
         [&r](q3d::framebuffer<q3d::rgb565>& band, q3d::depth_buffer* z) {
             q3d::clear(band, q3d::rgb565::from_rgb8(0, 0, 0));
-            q3d::draw_config cfg = scene.cfg;
-            cfg.raster.clip = band.bounds();
-            return draw(scene, cfg, r, band, z, vertices);
+            return draw(scene, r, band, z);
         },
         [&](const q3d::framebuffer<q3d::rgb565>& band) {
             const std::uint64_t c0 = instructions_now();
@@ -124,7 +133,7 @@ void print_row(const row& r, const result& res) {
     const int lines = r.band_lines > 0 ? r.band_lines : frame_height;
     const int bands = r.band_lines > 0 ? (frame_height + r.band_lines - 1) / r.band_lines : 1;
     const std::uint32_t cache =
-        scene.mesh.vertex_count * vertex_bytes(r.shading) + bin_bytes(scene.mesh.triangle_count, bands);
+        scene.model.vertex_count * vertex_bytes(r.shading) + bin_bytes(scene.model.triangle_count, bands);
     const auto ram = static_cast<std::uint64_t>(q3d::band_bytes<q3d::rgb565>(frame_width, lines, true)) + cache +
                      static_ram_besides_frame() + res.stack;
     l.text("row,").text(scene_names[r.scene]).sep().text(mode_names[int(r.shading)]).sep();
@@ -136,7 +145,7 @@ void print_row(const row& r, const result& res) {
 }
 
 bool run_row(const row& r) {
-    vertices.start_frame(r.band_lines, frame_height);
+    set_memory(r.band_lines);
     std::uint32_t* const stack_low = fill_stack();
     result res = r.band_lines > 0 ? banded_frame(r) : full_frame(r);
     res.stack = stack_high_water(stack_low);
@@ -184,7 +193,7 @@ int main() {
     const calibration c = calibrate();
     line().text("calibration,").num(c.expected).sep().num(c.measured).end();
     line().text("static,").num(static_ram_besides_frame()).end();
-    line().text("memory,").text(vertex_memory_kind).end();
+    line().text("memory,").text("scene_memory").end();
     bool ok = true;
     for (int s = 0; s < scene_count; ++s) {
 #if defined(M0_BENCH_PROFILE_SCENE)

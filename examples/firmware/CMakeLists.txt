@@ -13,7 +13,14 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
     set(example_lines 16)
   endif()
   add_executable(q3d_example_firmware ${example_fw_common} board_qemu.cpp startup.cpp)
-  target_compile_definitions(q3d_example_firmware PRIVATE EXAMPLE_BAND_LINES=${example_lines})
+  # The fast path's memory (main.cpp) where the RAM holds it: not in the micro:bit's 16 KiB.
+  if(example_board STREQUAL "microbit")
+    set(example_fast_path 0)
+  else()
+    set(example_fast_path 1)
+  endif()
+  target_compile_definitions(q3d_example_firmware PRIVATE EXAMPLE_BAND_LINES=${example_lines}
+    EXAMPLE_FAST_PATH=${example_fast_path})
   set(example_ld ${CMAKE_CURRENT_SOURCE_DIR}/${example_board}.ld)
   target_link_options(q3d_example_firmware PRIVATE -nostartfiles --specs=nano.specs -T${example_ld}
     -Wl,-Map=$<TARGET_FILE:q3d_example_firmware>.map)

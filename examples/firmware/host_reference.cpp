@@ -13,6 +13,6 @@ std::uint32_t host_frame_crc(const q3d::scene<1, 9>& sc) {
     q3d::framebuffer<q3d::rgb565_be> fb(px.data(), w, h);
     q3d::depth_buffer db(z.data(), w, h);
     q3d::clear(fb, q3d::rgb565_be::from_rgb8(sc.background.r, sc.background.g, sc.background.b));
-    if (q3d::draw<q3d::shading::phong>(sc, fb, &db) != q3d::status::ok) return 0;
+    if (q3d::draw<q3d::shading::phong, q3d::shade::feature_specular>(sc, fb, &db) != q3d::status::ok) return 0;
     return example::crc32_update(0, reinterpret_cast<const std::uint8_t*>(px.data()), px.size() * sizeof(px[0]));
 }

@@ -6,6 +6,11 @@
 // RAM (EXAMPLE_BAND_LINES rows per band, 240 pixels wide, RGB565): two colour bands and one depth
 // band, 3 * 480 * lines bytes (8 lines: 11,520 bytes; the micro:bit build uses 6: 8,640), the scene
 // with its 1 KiB t^n table, and the stack. Everything else is flash.
+// With EXAMPLE_FAST_PATH (not on the micro:bit: 16 KiB of RAM) the scene also gets the memory of its
+// fast path (q3d/scene.hpp): the teapot's vertex stage once a frame, and each band draws only its own
+// triangles; scene_vertex_bytes and scene_bin_entries size it (83,240 bytes of vertices, 8,192 of
+// bins in 16-line bands).
+// The kernel is fixed at compile time, mode and features: one kernel linked.
 #include <cstdint>
 
 #include "board.hpp"
@@ -20,6 +25,9 @@
 #ifndef EXAMPLE_BAND_LINES
 #define EXAMPLE_BAND_LINES 8
 #endif
+#ifndef EXAMPLE_FAST_PATH
+#define EXAMPLE_FAST_PATH 1
+#endif
 
 namespace {
 
@@ -27,9 +35,14 @@ constexpr int width = 240, height = 240, band_lines = EXAMPLE_BAND_LINES;
 using pixel = q3d::rgb565_be;  // RGB565 in the panel's byte order: a band streams as it is in RAM
 using scene_type = q3d::scene<1, 9>;  // one light, a 513-entry t^n table
 constexpr q3d::shading mode = q3d::shading::phong;  // one mode compiled in: the code stays small
+constexpr unsigned features = q3d::shade::feature_specular;  // what the lighting needs: one kernel
 
 pixel band_a[width * band_lines], band_b[width * band_lines];
 std::uint16_t depth_band[width * band_lines];
+#if EXAMPLE_FAST_PATH
+alignas(4) std::uint8_t vertex_ram[q3d::scene_vertex_bytes(teapot.vertex_count, mode, features)];
+std::uint16_t bins[q3d::scene_bin_entries(teapot.triangle_count, height, band_lines)];
+#endif
 
 void print_hex(const char* label, std::uint32_t v) {
     char text[9];
@@ -46,13 +59,16 @@ q3d::status set_up(scene_type& sc) {
     sc.pitch = q3d::degrees(15);
     sc.background = {16, 24, 40};
     sc.material.diffuse = {200, 130, 96};
+#if EXAMPLE_FAST_PATH
+    sc.memory = {vertex_ram, sizeof vertex_ram, bins, sizeof bins / sizeof bins[0]};
+#endif
     return q3d::prepare(sc, width, height);
 }
 
 // One band: clear it, draw the scene into it (clipped to the band by the library).
 q3d::status draw_band(const scene_type& sc, q3d::framebuffer<pixel>& band, q3d::depth_buffer* z) {
     q3d::clear(band, pixel::from_rgb8(sc.background.r, sc.background.g, sc.background.b));
-    return q3d::draw<mode>(sc, band, z);
+    return q3d::draw<mode, features>(sc, band, z);
 }
 
 } // namespace

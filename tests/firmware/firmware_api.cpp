@@ -19,35 +19,24 @@
 #include "q3d/ports/test_pattern.hpp"
 #include "q3d/raster/rasterize.hpp"
 #include "q3d/raster/solid_shader.hpp"
-#include "q3d/shade/draw.hpp"
-#include "q3d/shade/select.hpp"
 #include "q3d/meshes/cube.hpp"
 #include "q3d/meshes/icosphere.hpp"
 #include "q3d/scene.hpp"
 
 namespace fw {
 
-enum class mode : std::uint8_t { flat, gouraud, phong, combined, adaptive };
-
-// One draw in a mode chosen at run time, kernel features chosen once per draw (shade/select.hpp).
+// One draw through the front door in a mode chosen at run time, the kernel's features once per draw
+// (shade/select.hpp).
 template <class Target, class Depth>
-q3d::status draw_scene(const scene& sc, const q3d::draw_config& cfg, mode md, int k, Target& t, Depth* z) {
-    namespace sh = q3d::shade;
-    return sh::with_features(sc.lt.features, [&](auto f) -> q3d::status {
-        constexpr unsigned F = decltype(f)::value;
-        switch (md) {
-        case mode::flat: return sh::draw_flat<F>(sc.mesh, sc.st, cfg, sc.lt, sc.spec, t, z);
-        case mode::gouraud: return sh::draw_gouraud<F>(sc.mesh, sc.st, cfg, sc.lt, sc.spec, t, z);
-        case mode::phong: return sh::draw_phong<F>(sc.mesh, sc.st, cfg, sc.lt, sc.spec, t, z);
-        case mode::combined: return sh::draw_combined<F>(sc.mesh, sc.st, cfg, sc.lt, sc.spec, t, z, k);
-        case mode::adaptive: return sh::draw_adaptive<F>(sc.mesh, sc.st, cfg, sc.lt, sc.spec, t, z, 256u);
-        }
-        return q3d::status::bad_argument;
-    });
+q3d::status draw_scene(scene<>& sc, q3d::shading md, int k, Target& t, Depth* z) {
+    sc.mode = md;
+    sc.segment_k = k;
+    sc.budget_q8 = 256u;
+    return q3d::draw(sc, t, z);
 }
 
 // The application loop body: render a frame in 16-line bands, overlay a label, stream to the panel.
-q3d::status frame_to_panel(scene& sc, const q3d::ports::mcu_hal& hal, mode md, std::uint32_t* row_hashes,
+q3d::status frame_to_panel(scene<>& sc, const q3d::ports::mcu_hal& hal, q3d::shading md, std::uint32_t* row_hashes,
                            q3d::rgb565_be* color, std::uint16_t* depth) {
     q3d::ports::hal_bus bus(hal);
     q3d::ports::panel_driver<q3d::ports::hal_bus> panel(bus, q3d::ports::st7789::panel_240x240);
@@ -59,10 +48,8 @@ q3d::status frame_to_panel(scene& sc, const q3d::ports::mcu_hal& hal, mode md, s
         240, 240, 16, color, depth,
         [&](q3d::framebuffer<q3d::rgb565_be>& band, q3d::depth_buffer* z) {
             q3d::clear(band, q3d::rgb565_be::from_rgb8(0, 0, 0));
-            q3d::draw_config cfg = sc.cfg;
-            cfg.raster.clip = band.bounds();
-            const q3d::status d = z != nullptr ? draw_scene(sc, cfg, md, 3, band, z)
-                                               : draw_scene(sc, cfg, md, 3, band, static_cast<q3d::no_depth*>(nullptr));
+            const q3d::status d = z != nullptr ? draw_scene(sc, md, 3, band, z)
+                                               : draw_scene(sc, md, 3, band, static_cast<q3d::no_depth*>(nullptr));
             q3d::draw_text(band, 4, 4, "q3d 30 fps", q3d::rgb565_be::from_rgb8(255, 255, 0), 1);
             return d;
         },
@@ -109,11 +96,14 @@ std::int32_t math_core(std::int32_t a, std::int32_t b, q3d::mat3& m) {
 }
 
 // The front door (scene.hpp) as firmware uses it: an icosphere into static arrays, framed, every mode
-// chosen at run time, in bands.
+// chosen at run time, in bands, with the memory of the fast path.
 q3d::status scene_front_door(q3d::rgb565_be* color, std::uint16_t* depth, std::uint16_t turn, q3d::shading md) {
     static std::int16_t pos[3 * 162], nrm[3 * 162];
     static std::uint16_t idx[3 * 320];
+    alignas(4) static std::uint8_t vertex_ram[q3d::scene_vertex_bytes(162)];
+    static std::uint16_t bins[q3d::scene_bin_entries(320, 240, 8)];
     static q3d::scene<2, 9> sc;
+    sc.memory = {vertex_ram, sizeof vertex_ram, bins, sizeof bins / sizeof bins[0]};
     q3d::status s = q3d::meshes::make_icosphere(4, pos, nrm, idx, 162, 320, sc.model);
     if (turn & 1u) sc.model = q3d::meshes::cube();
     sc.yaw = turn;

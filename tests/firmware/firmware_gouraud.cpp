@@ -4,12 +4,11 @@
 #include <cstdint>
 
 #include "fw_scene.hpp"
-#include "q3d/shade/draw.hpp"
 
 namespace {
 constexpr int width = 240, height = 240, band_lines = 8;
 fw::sphere_storage sphere;
-fw::scene sc;
+fw::scene<0> sc;  // no t^n table: nothing of pow linked
 q3d::rgb565 color_band[width * band_lines];
 std::uint16_t depth_band[width * band_lines];
 } // namespace
@@ -19,12 +18,8 @@ int main() {
     if (fw::build_sphere(sphere, m) != q3d::status::ok) return 2;
     if (fw::make_scene(sc, m, width, height, 0, 0, false) != q3d::status::ok) return 3;
     std::uint32_t sum = 0;
-    const q3d::status s = fw::render_in_bands(
-        sc, color_band, depth_band, band_lines,
-        [](const q3d::draw_config& cfg, q3d::framebuffer<q3d::rgb565>& band, q3d::depth_buffer* z) {
-            return q3d::shade::draw_gouraud<0>(sc.mesh, sc.st, cfg, sc.lt, q3d::shade::no_specular{}, band, z);
-        },
-        [&sum](const q3d::framebuffer<q3d::rgb565>& band) {
+    const q3d::status s = q3d::draw_bands<q3d::shading::gouraud, 0>(
+        sc, color_band, depth_band, band_lines, [&sum](const q3d::framebuffer<q3d::rgb565>& band) {
             for (int i = 0; i < band.width() * band.height(); ++i) sum += band.data()[i].v;
             return q3d::status::ok;
         });

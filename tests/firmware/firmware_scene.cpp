@@ -9,13 +9,12 @@
 #include "q3d/math/normalize.hpp"
 #include "q3d/math/pow.hpp"
 #include "q3d/math/rsqrt.hpp"
-#include "q3d/shade/draw.hpp"
 
 namespace {
 
 constexpr int width = 96, height = 96, band_lines = 8;
 fw::sphere_storage sphere;
-fw::scene sc;
+fw::scene<> sc;
 q3d::rgb565 color_band[width * band_lines];
 std::uint16_t depth_band[width * band_lines];
 
@@ -31,39 +30,30 @@ std::uint64_t hash_math() {
     return h;
 }
 
-template <class DrawFn>
-void print_render(const char* name, DrawFn&& draw) {
+// One mode through the front door in bands, its hash printed.
+template <q3d::shading Mode, unsigned F>
+void print_render(const char* name) {
     std::uint64_t h = fw_fnv_seed;
-    const q3d::status s = fw::render_in_bands(sc, color_band, depth_band, band_lines, draw,
-                                              [&h](const q3d::framebuffer<q3d::rgb565>& band) {
-                                                  h = fw_fnv(h, band.data(),
-                                                             static_cast<std::uint32_t>(band.width() * band.height() * 2));
-                                                  return q3d::status::ok;
-                                              });
+    const q3d::status s = q3d::draw_bands<Mode, F>(sc, color_band, depth_band, band_lines,
+                                                   [&h](const q3d::framebuffer<q3d::rgb565>& band) {
+                                                       h = fw_fnv(h, band.data(),
+                                                                  static_cast<std::uint32_t>(band.width() * band.height() * 2));
+                                                       return q3d::status::ok;
+                                                   });
     fw_print_hash(name, s == q3d::status::ok ? h : 0);
 }
 
 // Every mode with the scene's features fixed at compile time, as firmware with a fixed scene would.
 template <unsigned F>
 void print_modes() {
-    using fb = q3d::framebuffer<q3d::rgb565>;
-    using q3d::draw_config;
-    namespace sh = q3d::shade;
-    print_render("flat", [](const draw_config& c, fb& b, q3d::depth_buffer* z) {
-        return sh::draw_flat<F>(sc.mesh, sc.st, c, sc.lt, sc.spec, b, z);
-    });
-    print_render("gouraud", [](const draw_config& c, fb& b, q3d::depth_buffer* z) {
-        return sh::draw_gouraud<F>(sc.mesh, sc.st, c, sc.lt, sc.spec, b, z);
-    });
-    print_render("phong", [](const draw_config& c, fb& b, q3d::depth_buffer* z) {
-        return sh::draw_phong<F>(sc.mesh, sc.st, c, sc.lt, sc.spec, b, z);
-    });
-    print_render("combined-k3", [](const draw_config& c, fb& b, q3d::depth_buffer* z) {
-        return sh::draw_combined<F>(sc.mesh, sc.st, c, sc.lt, sc.spec, b, z, 3);
-    });
-    print_render("adaptive-1lsb", [](const draw_config& c, fb& b, q3d::depth_buffer* z) {
-        return sh::draw_adaptive<F>(sc.mesh, sc.st, c, sc.lt, sc.spec, b, z, 256);
-    });
+    using q3d::shading;
+    sc.segment_k = 3;
+    sc.budget_q8 = 256;
+    print_render<shading::flat, F>("flat");
+    print_render<shading::gouraud, F>("gouraud");
+    print_render<shading::phong, F>("phong");
+    print_render<shading::combined, F>("combined-k3");
+    print_render<shading::adaptive, F>("adaptive-1lsb");
 }
 
 } // namespace

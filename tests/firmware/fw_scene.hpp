@@ -1,22 +1,17 @@
 // A scene as firmware would build it: a UV sphere made with q3d's own integer sin/cos and normals,
-// static storage only (no heap), one directional and one point light, rendered in bands into an RGB565
-// band buffer. Used by the firmware-style programs (firmware_scene, firmware_gouraud, firmware_api).
+// static storage only (no heap), one directional and one point light, in a q3d::scene with the
+// program's own camera, drawn in bands through the front door (q3d::draw_bands). Used by the
+// firmware-style programs (firmware_scene, firmware_gouraud, firmware_api).
 #pragma once
 #include <cstdint>
 
-#include "q3d/band.hpp"
-#include "q3d/draw2d.hpp"
 #include "q3d/geometry/camera.hpp"
 #include "q3d/geometry/normals.hpp"
-#include "q3d/geometry/pipeline.hpp"
 #include "q3d/geometry/projection.hpp"
 #include "q3d/geometry/transform.hpp"
 #include "q3d/math/rotation.hpp"
 #include "q3d/math/trig.hpp"
-#include "q3d/shade/light.hpp"
-#include "q3d/shade/setup.hpp"
-#include "q3d/shade/specular.hpp"
-#include "q3d/shade/vertex.hpp"
+#include "q3d/scene.hpp"
 
 namespace fw {
 
@@ -91,76 +86,59 @@ inline q3d::status build_sphere(sphere_storage& m, q3d::mesh& out) {
 inline constexpr int scene_max_lights = 2;
 inline constexpr int specular_bits = 9;  // 513 entries, 1 KiB: fits a Cortex-M0's RAM
 
-struct scene {
-    q3d::mesh mesh;
-    q3d::shade::shade_transform st;
-    q3d::shade::lighting<scene_max_lights> lt;
-    q3d::shade::specular_table spec;
-    std::uint16_t spec_storage[(1 << specular_bits) + 1];
-    q3d::draw_config cfg;
-};
+// The front door's scene (q3d/scene.hpp); SpecularBits 0 for a program without specular light (no
+// t^n table, no pow linked).
+template <int SpecularBits = specular_bits>
+using scene = q3d::scene<scene_max_lights, SpecularBits>;
 
 inline q3d::q16_16 qr(int num, int den) { return q3d::q16_16::ratio(num, den); }
 
-inline q3d::status scene_camera(scene& sc, int width, int height, std::uint16_t turn) {
+// The camera, the program's own: at (0, 1/2, 3) looking at the origin, 45 degrees, the model turned.
+inline q3d::status scene_camera(const q3d::mesh& m, int width, int height, std::uint16_t turn,
+                                q3d::draw_transform& out) {
     q3d::mat4 view{}, proj{};
     const q3d::vec3_16 eye{qr(0, 1), qr(1, 2), qr(3, 1)}, target{qr(0, 1), qr(0, 1), qr(0, 1)},
         up{qr(0, 1), qr(1, 1), qr(0, 1)};
     q3d::status s = q3d::look_at(eye, target, up, view);
     if (s == q3d::status::ok) s = q3d::perspective(q3d::degrees(45), qr(width, height), qr(1, 2), qr(10, 1), proj);
-    sc.st = q3d::shade::rigid_shade_transform(q3d::make_transform(sc.mesh, q3d::rotation_y(turn), view, proj), 12);
-    sc.cfg.width = width;
-    sc.cfg.height = height;
-    sc.cfg.raster.sub_bits = 4;
-    sc.cfg.raster.cull = q3d::cull_mode::back;
+    out = q3d::make_transform(m, q3d::rotation_y(turn), view, proj);
     return s;
 }
 
 // shininess 0: no specular term at all (no pow table is built, so Gouraud-only firmware links no pow).
-inline q3d::status scene_lights(scene& sc, int shininess, bool point_light) {
-    q3d::shade::light_set<scene_max_lights> lights{};
+template <int B>
+void scene_lights(scene<B>& sc, int shininess, bool point_light) {
+    sc.lights = q3d::shade::light_set<scene_max_lights>{};
     q3d::shade::light dir{};
     dir.vector = {qr(-1, 1), qr(1, 1), qr(1, 1)};
     dir.color = {220, 220, 210};
-    lights.add(dir);
+    sc.lights.add(dir);
     if (point_light) {
         q3d::shade::light pt{};
         pt.kind = q3d::shade::light_kind::point;
         pt.vector = {qr(3, 2), qr(1, 1), qr(-3, 2)};
         pt.color = {160, 140, 110};
-        lights.add(pt);
+        sc.lights.add(pt);
     }
-    q3d::shade::material mat{};
-    mat.diffuse = {200, 120, 90};
-    mat.shininess = shininess > 0 ? shininess : 1;
-    if (shininess == 0) mat.specular = {0, 0, 0};
-    q3d::status s = q3d::shade::prepare(lights, mat, sc.st.position_frac_bits, sc.lt);
-    if (s == q3d::status::ok && shininess > 0)
-        s = q3d::shade::prepare_specular(sc.spec, sc.spec_storage, sizeof sc.spec_storage / sizeof sc.spec_storage[0],
-                                         specular_bits, shininess);
-    return s;
+    sc.material = q3d::shade::material{};
+    sc.material.diffuse = {200, 120, 90};
+    sc.material.shininess = shininess > 0 ? shininess : 1;
+    if (shininess == 0) sc.material.specular = {0, 0, 0};
 }
 
-inline q3d::status make_scene(scene& sc, const q3d::mesh& m, int width, int height, std::uint16_t turn,
-                              int shininess, bool point_light) {
-    sc.mesh = m;
-    const q3d::status s = scene_camera(sc, width, height, turn);
-    return s == q3d::status::ok ? scene_lights(sc, shininess, point_light) : s;
-}
-
-// Render the scene in bands of `band_lines` rows; draw(band_config, band, depth) draws one band.
-template <class DrawFn, class DoneFn>
-q3d::status render_in_bands(scene& sc, q3d::rgb565* color, std::uint16_t* depth, int band_lines, DrawFn&& draw,
-                            DoneFn&& done) {
-    return q3d::render_bands<q3d::rgb565>(
-        sc.cfg.width, sc.cfg.height, band_lines, color, depth,
-        [&](q3d::framebuffer<q3d::rgb565>& band, q3d::depth_buffer* z) {
-            q3d::clear(band, q3d::rgb565::from_rgb8(0, 0, 0));
-            q3d::draw_config cfg = sc.cfg;
-            cfg.raster.clip = band.bounds();
-            return draw(cfg, band, z);
-        },
-        done);
+// Every field the draw reads is set here (the bare-metal start-up runs no constructors of globals).
+template <int B>
+q3d::status make_scene(scene<B>& sc, const q3d::mesh& m, int width, int height, std::uint16_t turn, int shininess,
+                       bool point_light) {
+    sc.model = m;
+    sc.sub_bits = 4;
+    sc.cull = q3d::cull_mode::back;
+    sc.background = {0, 0, 0};
+    sc.spec_shininess = 0;
+    scene_lights(sc, shininess, point_light);
+    q3d::draw_transform xf{};
+    const q3d::status s = scene_camera(m, width, height, turn, xf);
+    return s == q3d::status::ok ? q3d::prepare(sc, width, height, xf) : s;
 }
 
 } // namespace fw

@@ -18,7 +18,8 @@
 //   memory     scene_memory: the caller's RAM for the fast path (below); empty: none
 // prepare() fills st, lt, spec and cfg: exactly the inputs of the calls underneath (shade/draw.hpp),
 // so a program that outgrows the scene calls shade::draw_phong<F>(sc.model, sc.st, sc.cfg, sc.lt, ...)
-// with them, or sets them itself (its own camera) and still draws through draw(sc, ...).
+// with them; prepare(sc, width, height, xf) takes the caller's camera (a draw_transform) instead of
+// the framing.
 // cfg.raster.clip is left unset: every draw clips to its target (shade/draw_checks.hpp).
 //
 // The fast path: memory.vertices gets the vertex stage once per vertex per frame (frame_vertex.hpp:
@@ -208,6 +209,16 @@ struct scene {
 
 namespace detail {
 
+// The draw's config for a width x height target with the scene's dial.
+template <int L, int B>
+void prepare_config(scene<L, B>& sc, int width, int height) {
+    sc.cfg = draw_config{};
+    sc.cfg.width = width;
+    sc.cfg.height = height;
+    sc.cfg.raster.sub_bits = sc.sub_bits;
+    sc.cfg.raster.cull = sc.cull;
+}
+
 template <int L, int B>
 [[nodiscard]] status prepare_camera(scene<L, B>& sc, int width, int height) {
     if (width <= 0 || height <= 0) return status::bad_argument;
@@ -220,11 +231,7 @@ template <int L, int B>
     if (s != status::ok) return s;
     const mat4 turn = rotation_x(sc.pitch) * rotation_y(sc.yaw);
     sc.st = shade::rigid_shade_transform(make_fitted_transform(sc.frame, turn, view, proj));
-    sc.cfg = draw_config{};
-    sc.cfg.width = width;
-    sc.cfg.height = height;
-    sc.cfg.raster.sub_bits = sc.sub_bits;
-    sc.cfg.raster.cull = sc.cull;
+    prepare_config(sc, width, height);
     return status::ok;
 }
 
@@ -251,6 +258,18 @@ template <int L, int B>
 [[nodiscard]] status prepare(scene<L, B>& sc, int width, int height) {
     const status s = detail::prepare_camera(sc, width, height);
     return s == status::ok ? detail::prepare_lighting(sc) : s;
+}
+
+// The same with the caller's camera instead of the framing: xf from make_transform(model, model
+// matrix, view, projection) (geometry/transform.hpp; a rigid or uniformly scaled model matrix), so
+// fov_y, fill, yaw and pitch are not used and no bounding sphere is computed; light positions are in
+// xf's view space. For programs whose camera is their own (bench/m0/bench_scene.hpp).
+template <int L, int B>
+[[nodiscard]] status prepare(scene<L, B>& sc, int width, int height, const draw_transform& xf) {
+    if (width <= 0 || height <= 0 || sc.model.positions == nullptr) return status::bad_argument;
+    sc.st = shade::rigid_shade_transform(xf);
+    detail::prepare_config(sc, width, height);
+    return detail::prepare_lighting(sc);
 }
 
 namespace detail {
