@@ -5,7 +5,8 @@
 // into guarded buffers. Checks: no crash or UB (ASan, UBSan), the canaries around both buffers and the
 // stride padding beyond each row untouched (no write outside the target, ever), no depth written
 // outside the depth buffer's rows, and a kernel missing a feature the lighting needs refused with
-// status::unsupported.
+// status::unsupported. The scene path too: its fast-path memory (fuzzed sizes, too small at times,
+// canaries past its end), draw_bands, and draw after the mesh's positions are taken away.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -136,6 +137,32 @@ bool read_camera(reader& r, q3d::scene<L, 9>& sc, int width, int height) {
     return true;
 }
 
+// The scene's fast-path memory (scene.hpp), of fuzzed sizes, with canaries past its end.
+struct fuzz_memory {
+    static constexpr std::uint32_t canary = 0xC0FFEE11u;
+    std::vector<std::uint32_t> vertices;
+    std::vector<std::uint16_t> bins;
+    std::size_t vertex_words = 0, bin_entries = 0;
+    void give(reader& r, q3d::scene<2, 9>& sc, int band_lines) {
+        const std::size_t want_words = q3d::scene_vertex_bytes(sc.model.vertex_count) / 4;
+        const std::size_t want_bins = q3d::scene_bin_entries(sc.model.triangle_count, sc.cfg.viewport_y + sc.cfg.height,
+                                                             band_lines);
+        const std::uint32_t how = r.u8();
+        vertex_words = (how & 1u) ? want_words : want_words * (r.u8() % 4u) / 3u;  // sometimes too small
+        bin_entries = (how & 2u) ? want_bins : want_bins * (r.u8() % 4u) / 3u;
+        vertices.assign(vertex_words + 16, canary);
+        bins.assign(bin_entries + 16, static_cast<std::uint16_t>(canary));
+        sc.memory = {vertices.data(), vertex_words * 4, (how & 4u) ? nullptr : bins.data(), bin_entries};
+        if (how & 8u) sc.memory = {};
+    }
+    void check() const {
+        for (std::size_t i = vertex_words; i < vertices.size(); ++i)
+            if (vertices[i] != canary) fail("write past the vertex memory");
+        for (std::size_t i = bin_entries; i < bins.size(); ++i)
+            if (bins[i] != static_cast<std::uint16_t>(canary)) fail("write past the bins");
+    }
+};
+
 template <class Target, class Depth>
 void draw_all(reader& r, q3d::scene<2, 9>& sc, Target& t, Depth* z) {
     sc.mode = static_cast<q3d::shading>(r.u8() % 5u);
@@ -143,11 +170,27 @@ void draw_all(reader& r, q3d::scene<2, 9>& sc, Target& t, Depth* z) {
     sc.budget_q8 = r.u32() >> (r.u8() % 32);
     (void)q3d::draw(sc, t, z);
     // A kernel compiled for fuzzed features: refused exactly when it misses one the lighting needs.
-    const unsigned want = r.u8() & q3d::shade::all_features;
+    const unsigned want = r.u8() & q3d::shade::kernel_features;
     const q3d::status s = q3d::shade::with_features(want, [&](auto f) {
         return q3d::shade::draw_phong<decltype(f)::value>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, t, z);
     });
     if ((sc.lt.features & ~want) != 0 && s != q3d::status::unsupported) fail("missing feature accepted");
+}
+
+// The prepared frame through draw_bands into guarded bands, with or without the memory.
+void draw_banded(reader& r, q3d::scene<2, 9>& sc, int band_lines) {
+    const int w = sc.cfg.width;
+    if (w <= 0 || w > 1200 || sc.cfg.height <= 0) return;
+    guarded<q3d::rgb565> color(w, band_lines, w);
+    guarded<std::uint16_t> depth(w, band_lines, w);
+    const bool with_depth = (r.u8() & 1u) != 0;
+    int bands = 0;
+    (void)q3d::draw_bands(sc, color.data(), with_depth ? depth.data() : nullptr, band_lines,
+                          [&](const q3d::framebuffer<q3d::rgb565>&) {
+                              return ++bands < 64 ? q3d::status::ok : q3d::status::timeout;  // enough bands
+                          });
+    color.check();
+    depth.check();
 }
 
 } // namespace
@@ -178,5 +221,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         draw_all(r, sc, fb, static_cast<q3d::no_depth*>(nullptr));
     }
     color.check();
+    // The front door with its memory, full frame and in bands, then with the positions gone (what
+    // prepare refused must be refused by draw too).
+    const int band_lines = r.range(1, 16);
+    fuzz_memory mem;
+    mem.give(r, sc, band_lines);
+    draw_all(r, sc, fb, static_cast<q3d::no_depth*>(nullptr));
+    draw_banded(r, sc, band_lines);
+    mem.check();
+    color.check();
+    if (r.u8() & 1u) {
+        sc.model.positions = nullptr;
+        if (q3d::draw(sc, fb, nullptr) == q3d::status::ok && sc.model.vertex_count > 0) fail("null positions drawn");
+    }
     return 0;
 }

@@ -147,7 +147,7 @@ struct scene_bands {
     band_frame<0> f0{};
     band_frame<3> f3{};
     band_frame<6> f6{};
-    int nv = -1;      // the NV whose band_frame holds the frame in progress (-1: none)
+    int kernel = -1;  // the kernel (mode, features) whose frame is in progress (-1: none)
     int last_y0 = 0;  // the first row of the band drawn last
     template <int NV>
     band_frame<NV>& get() {
@@ -274,8 +274,7 @@ template <int L, int B>
 
 namespace detail {
 
-// The mode's shade::draw_* with the scene's inputs and `memory` (a clip_vertex, frame_vertex or
-// band_frame pointer, shade/draw.hpp).
+// The mode's shade::draw_* with the scene's inputs and `memory` (a band_frame, shade/draw.hpp).
 template <shading Mode, unsigned Features, int L, int B, class Target, class Depth, class Memory>
 [[nodiscard]] status draw_kernel(const scene<L, B>& sc, Target& target, Depth* depth, Memory* memory) {
     if constexpr (Mode == shading::flat) {
@@ -293,40 +292,47 @@ template <shading Mode, unsigned Features, int L, int B, class Target, class Dep
     }
 }
 
-// The band_frame for a draw of rows [rows.y0, rows.y1): the frame in progress, or a new one when this
-// band is not below the last (a new frame) or the memory or the vertex size changed.
+// The band_frame for a draw of rows [rows.y0, rows.y1) by `kernel`: the frame in progress, or a new
+// one when this band is not below the last (a new frame), or the kernel or the memory changed.
 template <int NV, int L, int B>
-[[nodiscard]] band_frame<NV>& band_frame_for(const scene<L, B>& sc, frame_vertex<NV>* vertices, rect rows) {
+[[nodiscard]] band_frame<NV>& band_frame_for(const scene<L, B>& sc, int kernel, frame_vertex<NV>* vertices,
+                                             rect rows) {
     scene_bands& state = sc.bands;
     band_frame<NV>& bf = state.template get<NV>();
-    const bool same = state.nv == NV && rows.y0 > state.last_y0 && bf.vertices == vertices &&
+    const bool same = state.kernel == kernel && rows.y0 > state.last_y0 && bf.vertices == vertices &&
                       bf.bins == sc.memory.bins && bf.bin_entries == sc.memory.bin_entries;
     state.last_y0 = rows.y0;
     if (same) return bf;
     const int bottom = sc.cfg.viewport_y + sc.cfg.height, lines = rows.height();
     bf = band_frame<NV>{vertices, sc.memory.bins, lines, bottom > lines ? (bottom + lines - 1) / lines : 1,
                         sc.memory.bin_entries};
-    state.nv = NV;
+    state.kernel = kernel;
     return bf;
 }
 
 // Mode with Features through the scene's memory: none, the vertices (a full frame) or the vertices and
-// the bins (a band; see the top of the file).
+// the bins (a band; see the top of the file). Always as a band_frame (one without vertices is the
+// per-corner loop, one without bins the frame_vertex loop, pipeline.hpp), so each kernel is
+// instantiated once whatever the memory.
 template <shading Mode, unsigned Features, int L, int B, class Target, class Depth>
 [[nodiscard]] status draw_with_memory(const scene<L, B>& sc, Target& target, Depth* depth) {
     constexpr int NV = mode_varyings<Mode, Features>;
     const scene_memory& mem = sc.memory;
-    if (mem.vertices == nullptr) return draw_kernel<Mode, Features>(sc, target, depth, static_cast<clip_vertex<NV>*>(nullptr));
-    if (mem.vertex_bytes < sizeof(frame_vertex<NV>) * std::size_t(sc.model.vertex_count)) return status::buffer_too_small;
-    if (reinterpret_cast<std::uintptr_t>(mem.vertices) % alignof(frame_vertex<NV>) != 0) return status::bad_argument;
-    auto* const vertices = static_cast<frame_vertex<NV>*>(mem.vertices);
-    const rect rows = shade::drawn_rect(shade::target_clip(sc.cfg.raster.clip, target), sc.cfg);
-    const bool whole = rows.y0 <= sc.cfg.viewport_y && rows.y1 >= sc.cfg.viewport_y + sc.cfg.height;
-    if (mem.bins == nullptr || whole || rows.empty() || !shade::detail::valid_view(target)) {
-        if (!rows.empty()) sc.bands.nv = -1;  // the vertices get overwritten: no frame in progress
-        return draw_kernel<Mode, Features>(sc, target, depth, vertices);
+    band_frame<NV> frame{};
+    band_frame<NV>* memory = &frame;
+    if (mem.vertices != nullptr) {
+        if (mem.vertex_bytes < sizeof(frame_vertex<NV>) * std::size_t(sc.model.vertex_count))
+            return status::buffer_too_small;
+        if (reinterpret_cast<std::uintptr_t>(mem.vertices) % alignof(frame_vertex<NV>) != 0) return status::bad_argument;
+        frame.vertices = static_cast<frame_vertex<NV>*>(mem.vertices);
+        const rect rows = shade::drawn_rect(shade::target_clip(sc.cfg.raster.clip, target), sc.cfg);
+        const bool whole = rows.y0 <= sc.cfg.viewport_y && rows.y1 >= sc.cfg.viewport_y + sc.cfg.height;
+        if (mem.bins != nullptr && !whole && !rows.empty() && shade::detail::valid_view(target))
+            memory = &band_frame_for(sc, int(Mode) << 8 | int(Features), frame.vertices, rows);
+        else if (!rows.empty())
+            sc.bands.kernel = -1;  // the vertices get overwritten: no frame in progress
     }
-    return draw_kernel<Mode, Features>(sc, target, depth, &band_frame_for(sc, vertices, rows));
+    return draw_kernel<Mode, Features>(sc, target, depth, memory);
 }
 
 } // namespace detail
