@@ -32,10 +32,11 @@
 // uses the bins too (without them every band re-runs the vertex stage). Bands must come in order
 // within a frame (render_bands' order; a band at the frame's top starts a frame, and its height is
 // the band height the bins are used for) and nothing may change between them. Without memory the
-// draw still works and needs no RAM, at a cost: the vertex stage runs for every triangle corner
-// (x86-64, bunny 240x240 gouraud: 10.90 M instructions against 4.45 M with memory; Cortex-M0:
-// 29.1 M against 8.6 M), and in bands for every band (teapot gouraud, 16-line bands, Cortex-M0:
-// 403 M against 11.8 M). RAM: bunny (1,839 vertices, 3,674 triangles) gouraud 73,560 bytes of
+// draw still works and needs no RAM, at a cost: the vertex stage runs for every triangle corner, and
+// in bands again in every band. x86-64, the bunny 240x240 RGB565 + depth in gouraud (bench_scene,
+// callgrind, the command in bench/bench_scene.cpp): 11.76 M instructions a frame without memory,
+// 5.38 M with it (shade::draw_gouraud with the same memory: 5.39 M); in 16-line bands 123.1 M
+// without, 6.41 M with. RAM: bunny (1,839 vertices, 3,674 triangles) gouraud 73,560 bytes of
 // vertices + 7,596 bytes of bins for 30 bands (docs/performance.md, "Vertex stage and bands").
 // A draw writes the memory and the scene's band bookkeeping (mutable): one draw at a time per scene.
 //
