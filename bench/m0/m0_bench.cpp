@@ -13,6 +13,7 @@
 // scene with its specular table) + the stack high-water.
 // Every frame is drawn through the front door: q3d::draw<Mode, Features>(scene, ...) (q3d/scene.hpp).
 #include <cstdint>
+#include <new>
 
 #include "bench_modes.hpp"
 #include "counter.hpp"
@@ -48,11 +49,14 @@ q3d::rgb565 color_buffer[pixel_count];
 std::uint16_t depth_buffer[pixel_count];
 alignas(8) std::uint8_t vertex_pool[max_vertices * pool_vertex_bytes()];
 std::uint16_t bin_pool[q3d::scene_bin_entries(max_triangles, frame_height, fewest_lines)];
-bench_scene scene;
+// The scene is built in place in main(), in .bss: a global q3d::scene, with its default member
+// initializers, would be constant-initialized into .data, its 2.7 KB of initial values in flash.
+alignas(bench_scene) std::uint8_t scene_storage[sizeof(bench_scene)];
+bench_scene* scene_in_storage = nullptr;
 
 // The scene's memory for a frame: the vertices, and the bins in bands (band_lines > 0).
 void set_memory(int band_lines) {
-    scene.memory = {vertex_pool, sizeof vertex_pool, band_lines > 0 ? bin_pool : nullptr,
+    scene_in_storage->memory = {vertex_pool, sizeof vertex_pool, band_lines > 0 ? bin_pool : nullptr,
                     band_lines > 0 ? sizeof bin_pool / sizeof bin_pool[0] : 0};
 }
 
@@ -81,7 +85,7 @@ result full_frame(const row& r) {
     q3d::depth_buffer z(depth_buffer, frame_width, frame_height);
     q3d::clear(fb, q3d::rgb565::from_rgb8(0, 0, 0));
     z.clear(0xFFFF);
-    res.status = draw(scene, r, fb, &z);
+    res.status = draw(*scene_in_storage, r, fb, &z);
     res.instructions = instructions_now() - t0;
     consume(crc, res.pixels, color_buffer, depth_buffer, pixel_count);
     res.crc = crc.value();
@@ -97,7 +101,7 @@ result banded_frame(const row& r) {
         frame_width, frame_height, r.band_lines, color_buffer, depth_buffer,
         [&r](q3d::framebuffer<q3d::rgb565>& band, q3d::depth_buffer* z) {
             q3d::clear(band, q3d::rgb565::from_rgb8(0, 0, 0));
-            return draw(scene, r, band, z);
+            return draw(*scene_in_storage, r, band, z);
         },
         [&](const q3d::framebuffer<q3d::rgb565>& band) {
             const std::uint64_t c0 = instructions_now();
@@ -133,7 +137,8 @@ void print_row(const row& r, const result& res) {
     const int lines = r.band_lines > 0 ? r.band_lines : frame_height;
     const int bands = r.band_lines > 0 ? (frame_height + r.band_lines - 1) / r.band_lines : 1;
     const std::uint32_t cache =
-        scene.model.vertex_count * vertex_bytes(r.shading) + bin_bytes(scene.model.triangle_count, bands);
+        scene_in_storage->model.vertex_count * vertex_bytes(r.shading) +
+        bin_bytes(scene_in_storage->model.triangle_count, bands);
     const auto ram = static_cast<std::uint64_t>(q3d::band_bytes<q3d::rgb565>(frame_width, lines, true)) + cache +
                      static_ram_besides_frame() + res.stack;
     l.text("row,").text(scene_names[r.scene]).sep().text(mode_names[int(r.shading)]).sep();
@@ -190,6 +195,7 @@ bool run_mode(int s, mode m) {
 int main() {
     using namespace m0bench;
     start_counter();
+    scene_in_storage = new (scene_storage) bench_scene;
     const calibration c = calibrate();
     line().text("calibration,").num(c.expected).sep().num(c.measured).end();
     line().text("static,").num(static_ram_besides_frame()).end();
@@ -199,7 +205,7 @@ int main() {
 #if defined(M0_BENCH_PROFILE_SCENE)
         if (s != M0_BENCH_PROFILE_SCENE) continue;
 #endif
-        if (make_scene(*scene_meshes[s], scene) != q3d::status::ok) {
+        if (make_scene(*scene_meshes[s], *scene_in_storage) != q3d::status::ok) {
             line().text("error,").text(scene_names[s]).text(",setup,scene").end();
             return 1;
         }
