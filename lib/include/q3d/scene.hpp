@@ -275,13 +275,23 @@ template <int L, int B>
 
 namespace detail {
 
+// The t^n table a flat or gouraud kernel of Features takes: none without feature_specular, so that
+// kernel does not depend on the table's type (firmware without specular links nothing of it).
+template <unsigned Features, int L, int B>
+[[nodiscard]] decltype(auto) specular_of(const scene<L, B>& sc) {
+    if constexpr ((Features & shade::feature_specular) == 0) return shade::no_specular{};
+    else return (sc.spec);
+}
+
 // The mode's shade::draw_* with the scene's inputs and `memory` (a band_frame, shade/draw.hpp).
 template <shading Mode, unsigned Features, int L, int B, class Target, class Depth, class Memory>
 [[nodiscard]] status draw_kernel(const scene<L, B>& sc, Target& target, Depth* depth, Memory* memory) {
     if constexpr (Mode == shading::flat) {
-        return shade::draw_flat<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
+        return shade::draw_flat<Features>(sc.model, sc.st, sc.cfg, sc.lt, specular_of<Features>(sc), target, depth,
+                                          memory);
     } else if constexpr (Mode == shading::gouraud) {
-        return shade::draw_gouraud<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
+        return shade::draw_gouraud<Features>(sc.model, sc.st, sc.cfg, sc.lt, specular_of<Features>(sc), target, depth,
+                                             memory);
     } else if constexpr (Mode == shading::phong) {
         return shade::draw_phong<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, memory);
     } else if constexpr (Mode == shading::combined) {
