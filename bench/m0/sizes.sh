@@ -34,7 +34,7 @@ programs=(
     "combined|combined only (k at run time), features fixed|20"
     "adaptive|adaptive only (budget at run time), features fixed|24"
     "all|all five modes chosen at run time, features fixed|40"
-    "all_features|all five modes and all 8 feature sets chosen at run time|40"
+    "all_features|all five modes and all 16 feature sets chosen at run time|40"
 )
 echo "Code: cortex-m0, -Os, without the mesh data (bench/m0/code_bytes.sh); RAM: the bunny rows of the"
 echo "program's mode (buffers + vertex memory + other static RAM + measured stack), in bytes."

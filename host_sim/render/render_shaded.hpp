@@ -2,7 +2,7 @@
 // full frame or in bands (render.cpp's render() picks the format).
 //
 // Each format is compiled in its own file (render_shaded_<format>.cpp, an explicit instantiation):
-// one format instantiates every shading mode for all 8 feature sets, and the four in one file made it
+// one format instantiates every shading mode for all 16 feature sets, and the four in one file made it
 // the build's slowest file by far under ASan + UBSan; four files can build in parallel.
 #pragma once
 #include <string>

@@ -45,6 +45,10 @@
 // feature sets; draw<shading::gouraud, 0>(sc, ...) links one kernel: the documented form for
 // firmware, with the features its lighting needs (sc.lt.features after prepare; a kernel missing
 // one draws status::unsupported, never a wrong light). hello.cpp and examples/firmware use it.
+// Each kernel is linked with its band path (binning, the band walk), memory or not (one instantiation
+// serves all three memory cases). A global scene is constant-initialized into .data, so its initial
+// values (about sizeof(scene), most of it the t^n table) take flash; bench/m0/m0_bench.cpp builds its
+// scene in place in .bss instead.
 // Memory: the scene owns its t^n table, (2^SpecularBits + 1) * 2 bytes (2050 at the default 10 bits;
 // SpecularBits = 0: no table, for scenes without specular light). Not copyable (the table points into
 // it). Errors: prepare returns status::bad_argument for a mesh without positions or a size the
