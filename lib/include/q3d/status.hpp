@@ -11,7 +11,8 @@ enum class status : std::uint8_t {
     ok = 0,
     bad_argument,        // a null pointer, a negative size, an index out of range, ...
     viewport_too_large,  // the viewport exceeds what the subpixel setting's arithmetic supports
-    buffer_too_small,    // a caller-owned buffer is smaller than the operation needs
+    buffer_too_small,    // a caller-owned buffer is smaller than the operation needs (a depth buffer
+                         // short of the pixels a draw may write, a scene's memory or band bins)
     unsupported,         // a valid request this build or device does not support
     bus_error,           // a transport reported a failure
     timeout,             // a device did not answer in time
