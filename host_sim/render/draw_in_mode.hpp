@@ -1,16 +1,16 @@
 // host_sim/render/draw_in_mode.hpp - the definition of draw_in_mode (draw_modes.hpp), included only by
 // the five draw_mode_<mode>.cpp that instantiate it: one mode's kernels for every feature set the
-// scene may need (with_scene_features) and every format of Q3D_SIM_HOST_FORMATS.
+// scene may need (shade::with_features) and every format of Q3D_SIM_HOST_FORMATS.
 #pragma once
 #include "render/draw_modes.hpp"
-#include "render/scene_features.hpp"
+#include "q3d/shade/select.hpp"
 
 namespace q3d::sim {
 
 template <shading_mode M, class F>
 status draw_in_mode(const scene_setup& s, const draw_config& cfg, const mode_params& mp, framebuffer<F>& target,
                     depth_buffer* depth, vertex_caches& vc) {
-    return with_scene_features(s.lt.features, [&](auto f) -> status {
+    return shade::with_features(s.lt.features, [&](auto f) -> status {
         constexpr unsigned Features = decltype(f)::value;
         constexpr int NV = shade::smooth_varyings<Features>;
         if constexpr (M == shading_mode::flat) {

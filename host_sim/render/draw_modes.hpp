@@ -1,6 +1,6 @@
 // host_sim/render/draw_modes.hpp - one frame of a scene_setup in a shading mode, through lib/.
 //
-// draw_mode() picks the kernel once per draw (with_scene_features on the scene's needs) and calls the
+// draw_mode() picks the kernel once per draw (shade::with_features on the scene's needs) and calls the
 // mode's shade::draw_* with the caller's caches; the tradeoff timer, render(), q3d-pi, the tests and
 // the benchmarks all use it, so the time measured is the time of exactly what render() draws.
 //
@@ -17,6 +17,7 @@
 #include "q3d/shade/rows.hpp"
 #include "q3d/target.hpp"
 #include "render/render.hpp"
+#include "q3d/shade/select.hpp"
 #include "render/scene_setup.hpp"
 
 // The pixel formats draw_mode is instantiated for: the simulator's four, and the big-endian RGB565 of
