@@ -54,10 +54,26 @@ std::uint16_t bin_pool[q3d::scene_bin_entries(max_triangles, frame_height, fewes
 alignas(bench_scene) std::uint8_t scene_storage[sizeof(bench_scene)];
 bench_scene* scene_in_storage = nullptr;
 
+#if M0_BENCH_MODE == 6
+// The rows pass's memory (shade/rows.hpp), for the full frame: 8 bytes a pixel, 6 a triangle.
+std::int16_t row_normals[3 * pixel_count];
+std::uint16_t row_surfaces[pixel_count];
+std::uint16_t row_triangles[max_triangles][3];
+constexpr std::uint32_t rows_bytes(int lines) {
+    return static_cast<std::uint32_t>(q3d::shade::rows_buffer_bytes(frame_width, lines, int(max_triangles)));
+}
+#else
+constexpr std::uint32_t rows_bytes(int) { return 0; }
+#endif
+
 // The scene's memory for a frame: the vertices, and the bins in bands (band_lines > 0).
 void set_memory(int band_lines) {
     scene_in_storage->memory = {vertex_pool, sizeof vertex_pool, band_lines > 0 ? bin_pool : nullptr,
-                    band_lines > 0 ? sizeof bin_pool / sizeof bin_pool[0] : 0};
+                    band_lines > 0 ? sizeof bin_pool / sizeof bin_pool[0] : 0, {}};
+#if M0_BENCH_MODE == 6
+    scene_in_storage->memory.rows = {row_normals, row_surfaces, row_triangles, frame_width,
+                                     band_lines > 0 ? band_lines : frame_height, 0, int(max_triangles)};
+#endif
 }
 
 // Bin-list bytes of a frame in `bands` bands (0 for a full frame).
@@ -121,7 +137,7 @@ std::uint32_t static_ram_besides_frame() {
     };
     return bytes(&__bss_start, &__bss_end) + bytes(&__data_start, &__data_end) -
            static_cast<std::uint32_t>(sizeof color_buffer + sizeof depth_buffer + sizeof vertex_pool +
-                                      sizeof bin_pool);
+                                      sizeof bin_pool + rows_bytes(frame_height));
 #else
     return 0;
 #endif
@@ -138,11 +154,11 @@ void print_row(const row& r, const result& res) {
     const int bands = r.band_lines > 0 ? (frame_height + r.band_lines - 1) / r.band_lines : 1;
     const std::uint32_t cache =
         scene_in_storage->model.vertex_count * vertex_bytes(r.shading) +
-        bin_bytes(scene_in_storage->model.triangle_count, bands);
+        bin_bytes(scene_in_storage->model.triangle_count, bands) + (r.shading == mode::rows_combined ? rows_bytes(lines) : 0);
     const auto ram = static_cast<std::uint64_t>(q3d::band_bytes<q3d::rgb565>(frame_width, lines, true)) + cache +
                      static_ram_besides_frame() + res.stack;
     l.text("row,").text(scene_names[r.scene]).sep().text(mode_names[int(r.shading)]).sep();
-    if (r.shading == mode::combined) l.num(static_cast<std::uint64_t>(r.k));
+    if (r.shading == mode::combined || r.shading == mode::rows_combined) l.num(static_cast<std::uint64_t>(r.k));
     l.sep();
     if (r.shading == mode::adaptive) l.budget(r.budget_q8);
     l.sep().num(static_cast<std::uint64_t>(r.band_lines)).sep().num(res.instructions).sep().num(res.pixels).sep();
@@ -176,7 +192,7 @@ bool run_mode(int s, mode m) {
     const std::uint32_t budgets_std[] = {256, 1024};
     bool ok = true;
     for (int band : band_choices) {
-        if (m == mode::combined) {
+        if (m == mode::combined || m == mode::rows_combined) {
             for (int k : ks)
                 if (band == 0 || k == 3) ok = run_row({s, m, k, 0, band}) && ok;
         } else if (m == mode::adaptive) {
@@ -209,7 +225,7 @@ int main() {
             line().text("error,").text(scene_names[s]).text(",setup,scene").end();
             return 1;
         }
-        for (int m = 0; m < int(mode::all); ++m)
+        for (int m = 0; m < mode_count; ++m)
             if (linked(mode(m))) ok = run_mode(s, mode(m)) && ok;
     }
     return ok ? 0 : 1;

@@ -29,7 +29,7 @@ esac
 out="$root/build/m0-bench"
 jobs=$(nproc 2>/dev/null || echo 2)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-run_modes=(flat gouraud phong combined adaptive)
+run_modes=(flat gouraud phong combined adaptive rows_combined)
 size_only=(all all_features)
 start=$(date +%s)
 mkdir -p "$out/meshes"

@@ -2,9 +2,10 @@
 # Table 1: the standard rows, both CPUs, full frame and bands (instructions in millions, the band/full
 # ratio, fps at 133 MHz = 133e6 / instructions: an upper bound, instructions are not cycles), RAM
 # (stack included) and the stack high-water mark (the largest of the full frame's and the bands' rows).
-# Table 2: the trade rows (full frame): combined k = 1..6 and adaptive budgets against phong and gouraud.
+# Table 2: the trade rows (full frame): combined and rows_combined k = 1..6 and adaptive budgets against
+# phong and gouraud.
 function label(mode, k, budget) {
-    if (mode == "combined") return "combined k=" k
+    if (mode == "combined" || mode == "rows_combined") return mode " k=" k
     if (mode == "adaptive") return "adaptive " budget " LSB"
     return mode
 }
@@ -13,7 +14,7 @@ function fps(n) { return sprintf("%.2f", 133e6 / n) }
 function ratio(a, b) { return b > 0 ? sprintf("%.2fx", a / b) : "-" }
 function is_standard(l) {
     return l == "flat" || l == "gouraud" || l == "phong" || l == "combined k=3" || l == "adaptive 1 LSB" ||
-           l == "adaptive 4 LSB"
+           l == "adaptive 4 LSB" || l == "rows_combined k=3"
 }
 function add(list, n, v,    i) {
     for (i = 1; i <= n; ++i) if (list[i] == v) return n

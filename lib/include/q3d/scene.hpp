@@ -73,6 +73,7 @@
 #include "q3d/math/rotation.hpp"
 #include "q3d/mesh.hpp"
 #include "q3d/shade/draw.hpp"
+#include "q3d/shade/rows.hpp"
 #include "q3d/shade/select.hpp"
 #include "q3d/shade/setup.hpp"
 #include "q3d/shade/specular.hpp"
@@ -80,7 +81,9 @@
 
 namespace q3d {
 
-enum class shading : std::uint8_t { flat, gouraud, phong, combined, adaptive };
+// rows_combined: combined along screen rows across triangle edges (shade/rows.hpp), with the
+// caller's scene_memory::rows; directional lights and a viewer at infinity only.
+enum class shading : std::uint8_t { flat, gouraud, phong, combined, adaptive, rows_combined };
 
 // draw<Mode, Features>: the default takes the features from the prepared lighting, once per draw.
 inline constexpr unsigned features_of_lighting = ~0u;
@@ -119,6 +122,7 @@ template <shading Mode>
     case shading::phong: entry = detail::vertex_entry_bytes<shading::phong>(features); break;
     case shading::combined: entry = detail::vertex_entry_bytes<shading::combined>(features); break;
     case shading::adaptive: entry = detail::vertex_entry_bytes<shading::adaptive>(features); break;
+    case shading::rows_combined: entry = detail::vertex_entry_bytes<shading::rows_combined>(features); break;
     }
     return entry * vertex_count;
 }
@@ -126,7 +130,8 @@ template <shading Mode>
 // The same for a scene whose mode is chosen at run time: the largest of every mode.
 [[nodiscard]] constexpr std::size_t scene_vertex_bytes(std::uint32_t vertex_count) {
     std::size_t bytes = 0;
-    for (const shading m : {shading::flat, shading::gouraud, shading::phong, shading::combined, shading::adaptive})
+    for (const shading m : {shading::flat, shading::gouraud, shading::phong, shading::combined, shading::adaptive,
+                            shading::rows_combined})
         if (scene_vertex_bytes(vertex_count, m) > bytes) bytes = scene_vertex_bytes(vertex_count, m);
     return bytes;
 }
@@ -143,6 +148,9 @@ struct scene_memory {
     std::size_t vertex_bytes = 0;   // bytes `vertices` holds
     std::uint16_t* bins = nullptr;  // scene_bin_entries(...) entries, or nullptr: bands without bins
     std::size_t bin_entries = 0;    // entries `bins` holds
+    // shading::rows_combined only: its visibility pass's memory for the rows of one draw (a band, or
+    // the frame), rows_buffer_bytes(width, band_lines, triangle_count); the draw sets rows.y0 itself.
+    shade::rows_buffer rows{};
 };
 
 namespace detail {
@@ -301,9 +309,14 @@ template <shading Mode, unsigned Features, int L, int B, class Target, class Dep
     } else if constexpr (Mode == shading::combined) {
         return shade::draw_combined<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.segment_k,
                                               memory);
-    } else {
+    } else if constexpr (Mode == shading::adaptive) {
         return shade::draw_adaptive<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, sc.budget_q8, 6,
                                               memory);
+    } else {
+        shade::rows_buffer rows = sc.memory.rows;  // over the rows this draw reaches
+        rows.y0 = shade::drawn_rect(shade::target_clip(sc.cfg.raster.clip, target), sc.cfg).y0;
+        return shade::draw_rows_combined<Features>(sc.model, sc.st, sc.cfg, sc.lt, sc.spec, target, depth, rows,
+                                                   sc.segment_k, memory);
     }
 }
 
@@ -379,6 +392,7 @@ template <int L, int B, class Target, class Depth>
     case shading::phong: return draw<shading::phong>(sc, target, depth);
     case shading::combined: return draw<shading::combined>(sc, target, depth);
     case shading::adaptive: return draw<shading::adaptive>(sc, target, depth);
+    case shading::rows_combined: return draw<shading::rows_combined>(sc, target, depth);
     }
     return status::bad_argument;
 }

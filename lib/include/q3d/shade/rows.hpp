@@ -214,7 +214,7 @@ private:
 // pass over the draw's clip rectangle. buffer: a rows_buffer covering the clip (the target, or the
 // band); its slots must hold every triangle the draw does not cull (the mesh's triangle count always
 // does). Depth: a depth_buffer (or no_depth: the last fragment drawn wins, as in every mode). cache:
-// clip_vertex<3>, frame_vertex<3> or band_frame<3> memory, as draw_phong's. Statuses: check_draw's;
+// clip_vertex<3>, frame_vertex<3> or band_frame<3> memory, as draw_phong's. Statuses: checked_draw's;
 // unsupported for point lights or a local viewer; buffer_too_small when the buffer does not cover the
 // clip or its slots run out (nothing is shaded then).
 template <unsigned Features, class Target, class Depth, int MaxLights, class Vertices = clip_vertex<3>>
@@ -224,22 +224,22 @@ template <unsigned Features, class Target, class Depth, int MaxLights, class Ver
     if constexpr (needs_position(Features)) {
         return status::unsupported;
     } else {
-        draw_config c{};
-        if (const status s = check_draw<Features>(st, cfg, lt, spec, target, depth, c); s != status::ok) return s;
-        const rect clip = c.raster.clip;
-        if (clip.x0 >= clip.x1 || clip.y0 >= clip.y1) return status::ok;
-        if (!detail::rows_buffer_covers(buffer, clip)) return status::buffer_too_small;
-        for (int y = clip.y0; y < clip.y1; ++y) {
-            std::uint16_t* id = buffer.surfaces + std::size_t(y - buffer.y0) * std::size_t(buffer.width);
-            for (int x = clip.x0; x < clip.x1; ++x) id[x] = rows_no_surface;
-        }
-        rows_visibility<Depth> vis(buffer, depth);
-        const status s = draw_indexed<3>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, vis, vis,
-                                         cache);
-        if (s != status::ok) return s;
-        if (vis.full()) return status::buffer_too_small;
-        rows_shader<Features, MaxLights, Target>(target, buffer, lt, spec, k).shade(clip);
-        return status::ok;
+        return checked_draw<Features>(m, st, cfg, lt, spec, target, depth, [&](const draw_config& c) -> status {
+            const rect clip = c.raster.clip;
+            if (clip.x0 >= clip.x1 || clip.y0 >= clip.y1) return status::ok;
+            if (!detail::rows_buffer_covers(buffer, clip)) return status::buffer_too_small;
+            for (int y = clip.y0; y < clip.y1; ++y) {
+                std::uint16_t* id = buffer.surfaces + std::size_t(y - buffer.y0) * std::size_t(buffer.width);
+                for (int x = clip.x0; x < clip.x1; ++x) id[x] = rows_no_surface;
+            }
+            rows_visibility<Depth> vis(buffer, depth);
+            const status s = draw_indexed<3>(m, c, smooth_vertex<Features>{&m, &st, rows_are_small(st.xf.mvp)}, vis,
+                                             vis, cache);
+            if (s != status::ok) return s;
+            if (vis.full()) return status::buffer_too_small;
+            rows_shader<Features, MaxLights, Target>(target, buffer, lt, spec, k).shade(clip);
+            return status::ok;
+        });
     }
 }
 
