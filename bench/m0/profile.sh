@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # profile.sh ROOT MODE [SCENE] [CPU] [BUDGET_Q8]: where a Cortex-M frame's instructions go, per function
 # (./build.sh m0-profile MODE ...). The m0-bench program of MODE (flat gouraud phong combined
-# adaptive), built to draw one full-frame row of SCENE (bunny teapot sphere icosphere; combined k = 3, adaptive
+# adaptive rows_combined), built to draw one full-frame row of SCENE (bunny teapot sphere icosphere; combined k = 3, adaptive
 # at BUDGET_Q8 / 256 LSB, default 256), runs under qemu-system-arm with the translation and execution
 # logs on (-d in_asm,exec,nochain); every executed block adds its instruction count to its function.
 # qemu 7.2 has no TCG plugins, so this is the instruction-exact profile it allows. The counts are the
@@ -12,8 +12,8 @@ set -euo pipefail
 root=$1 mode=$2 scene=${3:-bunny} cpu=${4:-cortex-m0} budget=${5:-256}
 out="$root/build/m0-profile"
 meshes="$root/build/m0-bench/meshes"
-case $mode in flat) m=0 ;; gouraud) m=1 ;; phong) m=2 ;; combined) m=3 ;; adaptive) m=4 ;;
-    *) echo "m0-profile: mode '$mode': one of flat gouraud phong combined adaptive" >&2; exit 2 ;; esac
+case $mode in flat) m=0 ;; gouraud) m=1 ;; phong) m=2 ;; combined) m=3 ;; adaptive) m=4 ;; rows_combined) m=6 ;;
+    *) echo "m0-profile: mode '$mode': one of flat gouraud phong combined adaptive rows_combined" >&2; exit 2 ;; esac
 case $scene in bunny) s=0 ;; teapot) s=1 ;; sphere) s=2 ;; icosphere) s=3 ;;
     *) echo "m0-profile: scene '$scene': one of bunny teapot sphere icosphere" >&2; exit 2 ;; esac
 case $cpu in cortex-m0) board=mps2-an385 ;; cortex-m4f) board=mps2-an386 ;;
