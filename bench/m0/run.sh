@@ -158,6 +158,6 @@ echo "m0-bench: $(($(wc -l <"$csv") - 1)) rows in $csv; build $((built - start))
 [ $status -eq 0 ] && echo "m0-bench: every frame CRC equals the host's" || echo "m0-bench: FAILED"
 if [ $docs -eq 1 ]; then
     [ $status -eq 0 ] || { echo "m0-bench --docs: the run failed, docs/performance.md left as it was"; exit $status; }
-    bash "$here/docs.sh" "$out" "$root/docs/performance.md"
+    bash "$here/docs.sh" "$out" "$root/docs/m0-bench.md" "$root/docs/performance.md"
 fi
 exit $status
