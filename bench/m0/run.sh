@@ -157,7 +157,7 @@ echo "m0-bench: $(($(wc -l <"$csv") - 1)) rows in $csv; build $((built - start))
      "total $(($(date +%s) - start)) s"
 [ $status -eq 0 ] && echo "m0-bench: every frame CRC equals the host's" || echo "m0-bench: FAILED"
 if [ $docs -eq 1 ]; then
-    [ $status -eq 0 ] || { echo "m0-bench --docs: the run failed, docs/performance.md left as it was"; exit $status; }
+    [ $status -eq 0 ] || { echo "m0-bench --docs: the run failed, the docs left as they were"; exit $status; }
     bash "$here/docs.sh" "$out" "$root/docs/m0-bench.md" "$root/docs/performance.md"
 fi
 exit $status
