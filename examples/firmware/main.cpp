@@ -4,7 +4,7 @@
 // It prints the CRC-32 of the frame's pixel bytes; the host build prints the same CRC (CI compares).
 //
 // RAM (EXAMPLE_BAND_LINES rows per band, 240 pixels wide, RGB565): two colour bands and one depth
-// band, 3 * 480 * lines bytes (8 lines, the micro:bit build: 11,520 bytes), the scene with its 1 KiB
+// band, 3 * 480 * lines bytes (6 lines, the micro:bit build: 8,640 bytes), the scene with its 1 KiB
 // t^n table, and the stack that the linker script reserves (Q3D_STACK_BYTES_PHONG). Everything else
 // is flash.
 // With EXAMPLE_FAST_PATH (not on the micro:bit: 16 KiB of RAM) the scene also gets the memory of its
