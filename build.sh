@@ -35,9 +35,9 @@ pkgs_cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user)
 pkgs_fuzz=(clang libclang-rt-dev)
 pkgs_pi=(libgpiod-dev)
 # The target's libraries for the aarch64 / armhf builds of the port and q3d-pi (Debian multiarch), as
-# PACKAGE:ARCH for each of cross_archs.
+# PACKAGE:ARCH for each of cross_archs (zlib1g-dev: assimp's CMake package links libz.so by path).
 cross_archs=(arm64 armhf)
-pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev libassimp-dev libmeshoptimizer-dev)
+pkgs_multiarch=(libgpiod-dev libstb-dev libgtest-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev)
 
 groups=(demo test sanitize firmware examples cross pi fuzz bench)
 
