@@ -183,7 +183,7 @@ pi)
     ;;
 fuzz)
     require fuzz
-    preset_build fuzz
+    preset_build fuzz q3d_fuzzers
     bash "$root/tests/fuzz/run_fuzzers.sh" "$root/build/fuzz" "${1:-30}"
     ;;
 m0-bench)
