@@ -170,6 +170,7 @@ TEST(ShadeLighting, ShininessExtremesAgainstDouble) {
 // (t >= 1 - 1/64) 1 - |n - h|^2 / 2 errs in proportion to |n - h|, the rounded dot product by the
 // q2_14 lengths' errors whatever the angle. Measured maxima printed; the bounds are those plus ~10 %.
 TEST(ShadeLighting, HalfDotNearThePeakIsExactToFirstOrder) {
+    const std::int32_t near = shade::near_peak_t20_for(1024);  // t >= 1 - 1/64, n = 1024's near-peak band
     std::mt19937 rng(shade_test::seed("ShadeLighting.HalfDotNearThePeakIsExactToFirstOrder"));
     std::normal_distribution<double> g(0.0, 1.0);
     std::uniform_real_distribution<double> angle(0.0, 0.18);
@@ -191,10 +192,10 @@ TEST(ShadeLighting, HalfDotNearThePeakIsExactToFirstOrder) {
         };
         const q3d::detail::unit_i32 n = rounded(u), h = rounded(w);
         const double exact = std::cos(th) * double(1 << 20);
-        const std::int32_t t = shade::detail::half_dot_t20(n, h);
+        const std::int32_t t = shade::detail::half_dot_t20(n, h, near);
         const double err = std::fabs(t - exact);
         const double dot = std::fabs(((shade::detail::dot_i32(n, h) + 128) >> 8) - exact);
-        if (t >= shade::detail::near_highlight_t20) {
+        if (t >= near) {
             worst_near = std::max(worst_near, err);
             worst_dot = std::max(worst_dot, dot);
         } else {

@@ -117,10 +117,7 @@ using q3d::detail::unit_i32;
 // below 2^28; rounded to 2^-20 (half up). At the switch both forms are within their error of N.H,
 // so the step between them is within that too.
 // Cost: one compare away from the highlight; 3 subtractions, 3 products and 4 operations near it.
-inline constexpr std::int32_t near_highlight_t20 = (1 << 20) - (1 << 14);  // 1 - 1/64: n = 1024's start
-
-[[nodiscard]] Q3D_SHADE_HOT constexpr std::int32_t half_dot_t20(unit_i32 n, unit_i32 h,
-                                                                std::int32_t near = near_highlight_t20) {
+[[nodiscard]] Q3D_SHADE_HOT constexpr std::int32_t half_dot_t20(unit_i32 n, unit_i32 h, std::int32_t near) {
     const std::int32_t t = (dot_i32(n, h) + 128) >> 8;
     if (t < near) return t;
     const std::int32_t dx = n.x - h.x, dy = n.y - h.y, dz = n.z - h.z;
@@ -167,8 +164,8 @@ Q3D_SHADE_HOT constexpr void add_terms(rgb_intensity& acc, std::uint32_t d, std:
 }
 
 // One light's terms added to acc (forced inline: out of line its vectors go through memory, a memcpy
-// each on the M0). Where N.L <= 0 nothing is added: d = max(0, round(N.L)) is 0 and the specular gate
-// (N.L > 0) is closed, so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
+// each on the M0). Where the rounded d = max(0, round(N.L)) is 0 nothing is added (the gate's ramp is
+// 0 there too), so the light is skipped. Else d = min(32768, round(N.L / 2^13)) (1.15; the
 // rounding shift is (v + 2^12) >> 13 = shr_round32(v, 13), no overflow for |v| <= 3 * 2^28) and
 // t = half_dot_t20(n, h) in 2^-20 units for specular_lookup (read as max(0, t), saturated at 2^20),
 // its term ramped in by gated_specular while d < 1/16. Both products come first, so the normal is
